@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(firegimbal VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FG_WERROR "Treat warnings as errors (CI)" OFF)
+option(FG_FUZZ_ONLY "Build only core and the libFuzzer targets (clang)" OFF)
+option(FG_SANITIZE "Build with ASan and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(FG_WERROR)
+    add_compile_options(-Werror)
+endif()
+if(FG_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The version every program prints and Status reports.
+add_compile_definitions(FG_VERSION="${PROJECT_VERSION}")
+
+include(cmake/Dependencies.cmake)
+
+if(FG_FUZZ_ONLY)
+    # Coverage instrumentation for core, so the fuzzers see inside the parsers.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+endif()
+
+add_subdirectory(src/core)
+if(FG_FUZZ_ONLY)
+    add_subdirectory(fuzz)
+    return()
+endif()
+
+add_subdirectory(src/io)
+add_subdirectory(sim)
+add_subdirectory(src/app)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,42 @@
+#!/bin/sh
+# Installs the Debian 12 packages firegimbal needs to build, test and run its
+# demo, but only those that are missing, so a prepared machine pays nothing.
+# Runs as root, non-interactively (CI has no stdin).
+set -eu
+
+PACKAGES="
+build-essential cmake pkg-config clang clang-format
+libboost-dev libboost-program-options-dev libboost-system-dev
+libpaho-mqttpp-dev libpaho-mqtt-dev libssl-dev
+libjxl-dev libjxl-tools
+libaravis-dev aravis-tools libusb-1.0-0-dev
+libinih-dev nlohmann-json3-dev libspdlog-dev
+libgtest-dev libgmock-dev libbenchmark-dev
+mosquitto mosquitto-clients
+iproute2 procps util-linux
+"
+
+missing=""
+for p in $PACKAGES; do
+    status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+    case "$status" in
+        *"install ok installed"*) ;;
+        *) missing="$missing $p" ;;
+    esac
+done
+
+if [ -z "$missing" ]; then
+    exit 0
+fi
+
+if [ "$(id -u)" != 0 ]; then
+    echo "install-deps: missing Debian packages:$missing" >&2
+    echo "install-deps: run 'sudo scripts/install-deps.sh' (or make as root)" >&2
+    exit 1
+fi
+
+echo "install-deps: installing$missing"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+# shellcheck disable=SC2086
+apt-get install -y -q --no-install-recommends $missing

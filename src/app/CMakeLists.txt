@@ -1,0 +1,9 @@
+# app: wiring. fg_app holds everything but main() so black-box tests can link it.
+file(GLOB FG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER FG_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(fg_app STATIC ${FG_APP_SOURCES})
+target_include_directories(fg_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fg_app PUBLIC fg_io Boost::program_options)
+
+add_executable(firegimbal main.cpp)
+target_link_libraries(firegimbal PRIVATE fg_app)

@@ -1,0 +1,6 @@
+# core: pure logic (no clock, socket or file), linked by the programs and every test.
+# Sources are globbed so each new codec or state machine is one .hpp/.cpp pair.
+file(GLOB FG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(fg_core STATIC ${FG_CORE_SOURCES})
+target_include_directories(fg_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::INIH)

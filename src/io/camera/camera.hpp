@@ -1,0 +1,34 @@
+#pragma once
+// A camera behind five methods. Backends: sim (rendered scene), aravis (GenICam).
+//
+// Ownership: each Frame handed to on_frame is owned by the receiver (moved).
+// Threads: on_frame and on_state run on a camera thread (never the control
+// loop); the app posts them onto its loop. trigger() never blocks the caller.
+
+#include <functional>
+#include <string>
+
+#include "core/frame.hpp"
+
+namespace fg {
+
+class Camera {
+public:
+    struct Handlers {
+        std::function<void(Frame frame)> on_frame;
+        /// online == false carries the reason; called on every change.
+        std::function<void(bool online, const std::string& reason)> on_state;
+    };
+
+    virtual ~Camera() = default;
+    virtual const std::string& name() const = 0;
+    /// Open the device (or keep retrying in the background) and start delivering frames.
+    virtual void start(Handlers handlers) = 0;
+    /// Ask for one frame, tagged so the app knows which trigger it answers.
+    virtual void trigger(const TriggerTag& tag) = 0;
+    virtual bool online() const = 0;
+    /// Stop delivering; no handler runs after stop() returns.
+    virtual void stop() = 0;
+};
+
+}  // namespace fg

@@ -1,0 +1,59 @@
+#pragma once
+// The broker connection: Paho C++ async client behind a small interface.
+// Connects with its own reconnect backoff (Paho's automatic reconnect does not
+// cover a failed first connect), sets the retained Availability Last Will,
+// re-subscribes and re-publishes `online` on every (re)connect.
+//
+// Threads: Paho calls back on its own threads; the link only asio::post()s
+// onto the given io_context and returns, so every Handlers member runs on the
+// control loop thread. No call here waits on a Paho token.
+
+#include <boost/asio/io_context.hpp>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fg {
+
+struct MqttSettings {
+    std::vector<std::string> uris;  ///< tcp://host:port ...; tried in turn (failover)
+    std::string client_id;
+    std::string username;
+    std::string password;  ///< already read from password_file
+    std::string ca_file;
+    int keepalive_s = 30;
+    std::chrono::milliseconds reconnect_min{500};
+    std::chrono::milliseconds reconnect_max{30000};
+    std::string availability_topic;  ///< GGS/FWT/<tower>/Availability
+    std::vector<std::string> subscriptions;  ///< QoS 1
+};
+
+class MqttLink {
+public:
+    struct Handlers {
+        std::function<void()> on_connected;
+        std::function<void(const std::string& reason)> on_disconnected;
+        std::function<void(const std::string& topic, const std::string& payload, bool retained)>
+            on_message;
+        /// The broker acknowledged the publish with this id (QoS 1 PUBACK).
+        std::function<void(std::uint64_t id)> on_delivered;
+        /// The publish with this id failed or was lost with the connection.
+        std::function<void(std::uint64_t id, const std::string& reason)> on_failed;
+    };
+
+    virtual ~MqttLink() = default;
+    virtual void start() = 0;
+    virtual bool connected() const = 0;
+    /// Non-blocking; the outcome arrives as on_delivered / on_failed with the returned id.
+    virtual std::uint64_t publish(const std::string& topic, const std::string& payload, int qos,
+                                  bool retain) = 0;
+    /// Publish retained `offline`, disconnect; waits at most `timeout` (call off any Paho thread).
+    virtual void stop(std::chrono::milliseconds timeout) = 0;
+};
+
+std::unique_ptr<MqttLink> make_paho_link(boost::asio::io_context& io, MqttSettings settings,
+                                         MqttLink::Handlers handlers);
+
+}  // namespace fg

@@ -1,0 +1,52 @@
+#pragma once
+// The motor controller's serial port: Boost.Asio serial_port, async line
+// reads, and reopen with backoff when the device disappears or errors.
+//
+// Threads: every handler runs on the io_context's thread (the control loop);
+// the link never blocks it. Lines are delivered without their terminator.
+
+#include <boost/asio/io_context.hpp>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace fg {
+
+struct SerialSettings {
+    std::string device;  ///< path; /dev/serial/by-id/... links are resolved on each open
+    unsigned baud = 115200;
+    std::chrono::milliseconds reopen_min{100};
+    std::chrono::milliseconds reopen_max{10000};
+};
+
+class SerialLink {
+public:
+    struct Handlers {
+        std::function<void(std::string_view line)> on_line;
+        /// open == false carries the reason (ENOENT, EIO, ...); called on every change.
+        std::function<void(bool open, const std::string& reason)> on_state;
+    };
+
+    SerialLink(boost::asio::io_context& io, SerialSettings settings, Handlers handlers);
+    ~SerialLink();
+    SerialLink(const SerialLink&) = delete;
+    SerialLink& operator=(const SerialLink&) = delete;
+
+    /// Open now (or keep retrying with backoff) and start reading.
+    void start();
+    /// Queue one line; "\n" is appended. Dropped (and counted) while closed.
+    void send(std::string line);
+    void stop();
+
+    bool is_open() const;
+    std::uint64_t reopen_count() const;
+    std::uint64_t lines_dropped_while_closed() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fg

@@ -1,0 +1,28 @@
+# Three layers (DESIGN.md 3): unit (pure core, fake time), integration (real
+# peers: pty simulator, mosquitto, djxl), e2e (the real binaries).
+# One executable per test file, so a test file is one target to build and run.
+include(GoogleTest)
+
+file(GLOB FG_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(fg_test_support STATIC ${FG_SUPPORT_SOURCES})
+target_include_directories(fg_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(fg_test_support PUBLIC fg_core PahoMqttCpp::paho-mqttpp3 GTest::gtest
+                      Threads::Threads)
+target_compile_definitions(fg_test_support PUBLIC
+    FG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    FG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(fg_add_tests layer libs)
+    file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+    foreach(file ${files})
+        get_filename_component(name ${file} NAME_WE)
+        add_executable(${name} ${file})
+        target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
+        gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
+                             PROPERTIES LABELS ${layer})
+    endforeach()
+endfunction()
+
+fg_add_tests(unit "fg_core;fg_sim")
+fg_add_tests(integration "fg_io;fg_sim")
+fg_add_tests(e2e "fg_core")
