@@ -1,1 +1,60 @@
-int main() { return 0; }  // placeholder
+// firegimbal: the tower daemon. Exit codes: 0 after SIGINT/SIGTERM, 64 for a
+// bad flag (EX_USAGE), 78 for a bad configuration (EX_CONFIG), 70 for a bug.
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/config_file.hpp"
+#include "app/daemon.hpp"
+#include "app/logging.hpp"
+#include "io/malloc_tuning.hpp"
+
+namespace {
+
+constexpr int kExUsage = 64;
+constexpr int kExSoftware = 70;
+constexpr int kExConfig = 78;
+
+fg::Config load(const fg::CliOptions& cli) {
+    if (cli.config_path.empty()) return fg::default_config(cli.overrides);
+    return fg::load_config_file(cli.config_path, cli.overrides);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    fg::CliOptions cli;
+    try {
+        cli = fg::parse_cli(argc, argv);
+    } catch (const fg::UsageError& e) {
+        std::cerr << "firegimbal: " << e.what() << "\n";
+        return kExUsage;
+    }
+    if (cli.show_help) {
+        std::cout << cli.help_text;
+        return 0;
+    }
+    if (cli.show_version) {
+        std::cout << "firegimbal " << FG_VERSION << "\n";
+        return 0;
+    }
+    try {
+        fg::DaemonOptions opt{load(cli), cli.sim, cli.init, cli.demo, {}};
+        if (cli.check_config) {
+            std::cout << "configuration OK\n";
+            return 0;
+        }
+        fg::setup_logging(cli.log_level);
+        fg::tune_malloc_for_large_frames();
+        fg::Daemon daemon(std::move(opt));
+        return daemon.run();
+    } catch (const fg::ConfigError& e) {
+        std::cerr << "firegimbal: configuration error: " << e.what() << "\n";
+        return kExConfig;
+    } catch (const std::exception& e) {
+        std::cerr << "firegimbal: fatal: " << e.what() << "\n";
+        return kExSoftware;
+    }
+}

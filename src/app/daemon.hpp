@@ -1,0 +1,96 @@
+#pragma once
+// The tower daemon: wires the serial link, the capture cycle, the cameras,
+// the encoder pool and the broker session onto ONE io_context thread that
+// owns all live state. Library callbacks (cameras, encoder workers, Paho) are
+// posted onto it; nothing polls, the thread sleeps until something happens.
+//
+// Error policy: start-up errors throw (ConfigError -> exit 78); at run time
+// nothing throws out of a handler: failures become counters, Status fields
+// and rate-limited log lines, and everything else keeps working.
+
+#include <atomic>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/broker_session.hpp"
+#include "app/capture_driver.hpp"
+#include "app/homing.hpp"
+#include "app/sim_tower.hpp"
+#include "core/config.hpp"
+#include "core/messages.hpp"
+#include "core/rate_limiter.hpp"
+#include "io/camera/camera.hpp"
+#include "io/encoder_pool.hpp"
+#include "io/serial_link.hpp"
+
+namespace fg {
+
+struct DaemonOptions {
+    Config config;
+    bool sim = false;
+    bool init = false;
+    bool demo = false;
+    std::string demo_file;  ///< --demo: the image written instead of encoding
+};
+
+class Daemon {
+  public:
+    /// Builds every component; throws ConfigError for what cannot start.
+    explicit Daemon(DaemonOptions options);
+    ~Daemon();
+    /// Runs until SIGINT/SIGTERM; returns the process exit code.
+    int run();
+
+  private:
+    void build_cameras();
+    void start();
+    void begin_capture();
+    void on_line(std::string_view line);
+    void on_serial_state(bool open, const std::string& reason);
+    void trigger_all(const TriggerTag& tag);
+    void on_frame(Frame frame);
+    void on_camera_state(const std::string& camera, bool online, const std::string& reason);
+    void on_saved(const SavedFrame& saved);
+    void on_encode_failed(const std::string& camera, const std::string& error);
+    void on_control(const std::string& leaf, const std::string& payload, bool retained);
+    void apply_control();
+    void on_broker(bool connected, const std::string& reason);
+    void record_error(const std::string& message);
+    StatusReport status() const;
+    void publish_status();
+    void arm_status_timer();
+    void shutdown();
+
+    DaemonOptions opt_;
+    boost::asio::io_context io_;
+    boost::asio::signal_set signals_;
+    boost::asio::steady_timer status_timer_;
+    TimePoint started_;
+
+    std::unique_ptr<SimTower> sim_;
+    std::atomic<double> telemetry_heading_{0.0};  // for sim cameras on an external sim
+    std::unique_ptr<SerialLink> serial_;
+    std::unique_ptr<CaptureDriver> capture_;
+    std::unique_ptr<Homing> homing_;
+    std::vector<std::unique_ptr<Camera>> cameras_;
+    std::map<std::string, bool> cameras_online_;
+    std::unique_ptr<EncoderPool> pool_;
+    std::unique_ptr<BrokerSession> broker_;
+
+    int control_code_ = 0;
+    std::optional<double> target_heading_;
+    bool paused_for_homing_ = false;
+    bool serial_open_ = false;
+    Counters counters_;
+    std::string last_error_;
+    KeyedRateLimiter log_limiter_;
+    bool shutting_down_ = false;
+};
+
+}  // namespace fg

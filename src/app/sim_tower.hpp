@@ -1,0 +1,35 @@
+#pragma once
+// --sim: the simulated motor controller in this process, on its own thread
+// and io_context (it is a separate device), behind a real pty so the daemon's
+// serial code is the one exercised.
+
+#include <boost/asio/io_context.hpp>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "core/config.hpp"
+
+namespace fg {
+
+class SimController;
+
+class SimTower {
+  public:
+    explicit SimTower(const Config& config);
+    ~SimTower();  ///< stops the simulator thread
+    SimTower(const SimTower&) = delete;
+    SimTower& operator=(const SimTower&) = delete;
+
+    /// The pty the daemon opens as its serial device.
+    std::string device_path() const;
+    /// The gimbal's true heading (thread-safe): what simulated cameras see.
+    double heading() const;
+
+  private:
+    boost::asio::io_context io_;
+    std::unique_ptr<SimController> controller_;
+    std::jthread thread_;
+};
+
+}  // namespace fg
