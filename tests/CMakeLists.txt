@@ -24,5 +24,5 @@ function(fg_add_tests layer libs)
 endfunction()
 
 fg_add_tests(unit "fg_core;fg_sim")
-fg_add_tests(integration "fg_io;fg_sim")
+fg_add_tests(integration "fg_app;fg_io;fg_sim")
 fg_add_tests(e2e "fg_core")

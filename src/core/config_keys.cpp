@@ -1,0 +1,214 @@
+#include "core/config_keys.hpp"
+
+#include <algorithm>
+
+#include "core/config_key_kinds.hpp"
+
+namespace fg::config {
+
+namespace {
+
+// Field accessors for the table below: FG_CFG(capture.settle_frames) -> int&.
+#define FG_CFG(path)          \
+    [](Config & c) -> auto& { \
+        return c.path;        \
+    }
+#define FG_CAM(member)              \
+    [](CameraConfig & c) -> auto& { \
+        return c.member;            \
+    }
+
+std::vector<GlobalKey> tower_serial_motion_keys() {
+    return {
+        name_key<Config>(
+            {"tower", "name", "", "tower name: the MQTT topic segment GGS/FWT/<name>/"},
+            kMaxTowerName, FG_CFG(tower.name)),
+        text_key<Config>({"serial", "device", "path", "motor controller serial port"}, true,
+                         FG_CFG(serial.device)),
+        int_choice_key<Config>(
+            {"serial", "baud", "bit/s", "serial line speed"},
+            {1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600},
+            FG_CFG(serial.baud)),
+        num_key<Config>({"serial", "reopen_max_s", "s", "longest wait between reopen attempts"},
+                        {0.1, 600}, FG_CFG(serial.reopen_max_s)),
+        int_key<Config>({"motion", "stationary_is_moving", "",
+                         "the is_moving telemetry value that means stationary (firmware: 1)"},
+                        0, 1, FG_CFG(motion.stationary_is_moving)),
+        num_key<Config>({"motion", "heading_tolerance_deg", "deg",
+                         "largest heading change between samples still counted as holding still"},
+                        {0, 10}, FG_CFG(motion.heading_tolerance_deg)),
+        int_key<Config>({"motion", "stable_samples", "samples",
+                         "telemetry samples the heading must hold still before triggering"},
+                        1, 1000, FG_CFG(motion.stable_samples)),
+        int_key<Config>(
+            {"motion", "stop_delay_ms", "ms", "earliest trigger after the stop request"}, 100,
+            60000, FG_CFG(motion.stop_delay_ms)),
+        num_key<Config>({"motion", "stop_timeout_s", "s",
+                         "a cycle whose gimbal is not stationary by then is aborted"},
+                        {0.5, 3600}, FG_CFG(motion.stop_timeout_s)),
+    };
+}
+
+std::vector<GlobalKey> capture_storage_jxl_keys() {
+    return {
+        num_key<Config>(
+            {"capture", "interval_s", "s", "time between cycle starts; 0 = back to back"},
+            {0, 86400}, FG_CFG(capture.interval_s)),
+        int_key<Config>(
+            {"capture", "settle_frames", "frames", "frames dropped before the kept one"}, 0, 100,
+            FG_CFG(capture.settle_frames)),
+        int_key<Config>({"capture", "trigger_spacing_ms", "ms", "time between camera triggers"}, 0,
+                        60000, FG_CFG(capture.trigger_spacing_ms)),
+        int_key<Config>({"capture", "control_code", "",
+                         "start-up mode: 0 automatic sweep, 1 directed (point at target_heading)"},
+                        0, 1, FG_CFG(capture.control_code)),
+        optional_num_key<Config>({"capture", "target_heading", "deg",
+                                  "heading for directed mode; required when control_code = 1"},
+                                 {0, 360, false, true}, FG_CFG(capture.target_heading)),
+        text_key<Config>({"storage", "root", "path", "images go to <root>/<CAMERA>/<unix_ms>.jxl"},
+                         true, FG_CFG(storage.root)),
+        int_key<Config>({"storage", "queue_depth", "frames",
+                         "per-camera frame queue; when full the oldest frame is dropped"},
+                        1, 10000, FG_CFG(storage.queue_depth)),
+        num_key<Config>({"jxl", "distance", "", "JPEG XL Butteraugli distance; 0 = lossless"},
+                        {0, 25}, FG_CFG(jxl.distance)),
+        int_key<Config>(
+            {"jxl", "effort", "", "JPEG XL encoder effort (7+ takes seconds per frame)"}, 1, 9,
+            FG_CFG(jxl.effort)),
+        int_key<Config>({"jxl", "workers", "threads", "encoder threads; 0 = one per core"}, 0, 64,
+                        FG_CFG(jxl.workers)),
+    };
+}
+
+std::vector<GlobalKey> mqtt_keys() {
+    return {
+        uri_list_key<Config>({"mqtt", "uri", "", "broker URIs; more than one = failover list"},
+                             FG_CFG(mqtt.uris)),
+        text_key<Config>(
+            {"mqtt", "client_id", "", "MQTT client id; empty = firegimbal-<tower name>"}, false,
+            FG_CFG(mqtt.client_id), "firegimbal-<tower name>"),
+        text_key<Config>({"mqtt", "username", "", "broker user name; empty = anonymous"}, false,
+                         FG_CFG(mqtt.username)),
+        text_key<Config>({"mqtt", "password_file", "path", "file whose first line is the password"},
+                         false, FG_CFG(mqtt.password_file)),
+        text_key<Config>({"mqtt", "ca_file", "path", "PEM CA bundle for ssl:// and wss://"}, false,
+                         FG_CFG(mqtt.ca_file)),
+        int_key<Config>({"mqtt", "keepalive_s", "s", "MQTT keep-alive interval"}, 5, 3600,
+                        FG_CFG(mqtt.keepalive_s)),
+        num_key<Config>({"mqtt", "reconnect_max_s", "s", "longest wait between reconnect attempts"},
+                        {1, 3600}, FG_CFG(mqtt.reconnect_max_s)),
+        num_key<Config>(
+            {"mqtt", "status_interval_s", "s", "Status is republished at least this often"},
+            {1, 86400}, FG_CFG(mqtt.status_interval_s)),
+        int_key<Config>({"mqtt", "outbox_max", "events",
+                         "CamEvents held while the broker is unreachable; oldest dropped"},
+                        1, 1000000, FG_CFG(mqtt.outbox_max)),
+    };
+}
+
+std::vector<GlobalKey> sim_keys() {
+    return {
+        num_key<Config>({"sim", "slew_deg_s", "deg/s", "simulated gimbal top speed"},
+                        {0, 720, true}, FG_CFG(sim.slew_deg_s)),
+        num_key<Config>({"sim", "accel_deg_s2", "deg/s^2", "simulated gimbal acceleration"},
+                        {0, 10000, true}, FG_CFG(sim.accel_deg_s2)),
+        int_key<Config>({"sim", "settle_ms", "ms", "simulated settling after arrival"}, 0, 10000,
+                        FG_CFG(sim.settle_ms)),
+        num_key<Config>({"sim", "step_deg", "deg", "how far `p` advances the simulated sweep"},
+                        {0, 360, true}, FG_CFG(sim.step_deg)),
+        num_key<Config>({"sim", "telemetry_hz", "Hz", "simulated telemetry line rate"}, {1, 1000},
+                        FG_CFG(sim.telemetry_hz)),
+        num_key<Config>({"sim", "smoke_bearing_deg", "deg", "bearing of the simulated smoke plume"},
+                        {0, 360, false, true}, FG_CFG(sim.smoke_bearing_deg)),
+        num_key<Config>({"sim", "fov_deg", "deg", "simulated cameras' horizontal field of view"},
+                        {1, 180, true}, FG_CFG(sim.fov_deg)),
+    };
+}
+
+std::vector<GlobalKey> build_global_keys() {
+    std::vector<GlobalKey> all;
+    for (auto part :
+         {tower_serial_motion_keys(), capture_storage_jxl_keys(), mqtt_keys(), sim_keys()})
+        all.insert(all.end(), part.begin(), part.end());
+    return all;
+}
+
+std::vector<CameraKey> build_camera_keys() {
+    const std::string s = "camera.NAME";
+    using B = std::optional<CameraBackend>;
+    return {
+        enum_key<CameraConfig>({s, "backend", "", "sim or aravis; unset: sim under --sim"},
+                               std::vector<std::pair<std::string, B>>{
+                                   {"sim", CameraBackend::Sim}, {"aravis", CameraBackend::Aravis}},
+                               FG_CAM(backend), "unset"),
+        text_key<CameraConfig>({s, "device_id", "",
+                                "Aravis device id or camera address; required "
+                                "for backend = aravis"},
+                               false, FG_CAM(device_id)),
+        enum_key<CameraConfig>({s, "pixel_format", "", "sensor pixel format"},
+                               std::vector<std::pair<std::string, PixelFormat>>{
+                                   {"Mono8", PixelFormat::Mono8}, {"RGB8", PixelFormat::RGB8}},
+                               FG_CAM(pixel_format), "RGB8 for a camera named RGB, else Mono8"),
+        enum_key<CameraConfig>({s, "rotate", "", "stored orientation: ccw90 = rotated 90 deg CCW"},
+                               std::vector<std::pair<std::string, Rotation>>{
+                                   {"ccw90", Rotation::Ccw90}, {"none", Rotation::None}},
+                               FG_CAM(rotate), "ccw90"),
+        int_key<CameraConfig>({s, "width", "px", "image width (the sim backend renders this size)"},
+                              16, 8192, FG_CAM(width)),
+        int_key<CameraConfig>(
+            {s, "height", "px", "image height (the sim backend renders this size)"}, 16, 8192,
+            FG_CAM(height)),
+    };
+}
+
+#undef FG_CFG
+#undef FG_CAM
+
+}  // namespace
+
+const std::vector<GlobalKey>& global_keys() {
+    static const std::vector<GlobalKey> keys = build_global_keys();
+    return keys;
+}
+
+const std::vector<CameraKey>& camera_keys() {
+    static const std::vector<CameraKey> keys = build_camera_keys();
+    return keys;
+}
+
+const GlobalKey* find_global_key(std::string_view section, std::string_view key) {
+    const auto& keys = global_keys();
+    auto it = std::find_if(keys.begin(), keys.end(), [&](const GlobalKey& k) {
+        return k.section == section && k.key == key;
+    });
+    return it == keys.end() ? nullptr : &*it;
+}
+
+const CameraKey* find_camera_key(std::string_view key) {
+    const auto& keys = camera_keys();
+    auto it =
+        std::find_if(keys.begin(), keys.end(), [&](const CameraKey& k) { return k.key == key; });
+    return it == keys.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> section_names() {
+    std::vector<std::string> names;
+    for (const auto& k : global_keys())
+        if (std::find(names.begin(), names.end(), k.section) == names.end())
+            names.push_back(k.section);
+    return names;
+}
+
+std::vector<std::string> key_names(std::string_view section) {
+    std::vector<std::string> names;
+    if (section.starts_with(kCameraPrefix)) {
+        for (const auto& k : camera_keys())
+            names.push_back(k.key);
+    } else {
+        for (const auto& k : global_keys())
+            if (k.section == section) names.push_back(k.key);
+    }
+    return names;
+}
+
+}  // namespace fg::config
