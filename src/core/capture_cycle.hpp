@@ -10,8 +10,13 @@
 // Stationary means: is_moving == stationary_is_moving, the last stable_samples
 // headings received after the stop request lie within heading_tolerance_deg
 // (circularly), and at least stop_delay_ms have passed since the stop request.
+// docs/capture-cycle.md has the full rules and a timeline.
+//
+// Threading: not thread-safe and never calls back; the app's control thread owns
+// it, feeds it events and arms one timer at next_deadline().
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <variant>
@@ -26,14 +31,17 @@ namespace fg {
 
 enum class ControlMode { Sweep, Point, Pause };
 
+/// "sweep", "point" or "pause": the Status `mode` field.
+const char* to_string(ControlMode mode);
+
 struct CycleSettings {
-    Millis interval{10000};     ///< between cycle starts; 0 = back to back
-    int settle_frames = 3;      ///< triggers dropped before the kept one
+    Millis interval{10000};  ///< between cycle starts; 0 = back to back
+    int settle_frames = 3;   ///< triggers dropped before the kept one
     Millis trigger_spacing{400};
     int stationary_is_moving = 1;
     double heading_tolerance_deg = 0.2;
     int stable_samples = 3;
-    Millis stop_delay{100};     ///< never trigger sooner after the stop request
+    Millis stop_delay{100};  ///< never trigger sooner after the stop request; min 100
     Millis stop_timeout{30000};
 };
 
@@ -59,9 +67,11 @@ using CaptureAction =
 using Actions = std::vector<CaptureAction>;
 
 class CaptureCycle {
-public:
+  public:
     enum class Phase { Waiting, Stopping, Triggering };
 
+    /// Throws std::invalid_argument naming a setting outside its range (a start-up
+    /// error); a stop_delay under 100 ms is raised to 100 ms (DESIGN.md 2.3).
     explicit CaptureCycle(CycleSettings settings);
 
     /// Begin operating in `mode`; the first cycle starts at once unless paused.
@@ -77,14 +87,31 @@ public:
     /// When on_tick wants to be called next; nullopt when only events matter.
     std::optional<TimePoint> next_deadline() const;
 
+    /// The `capture` command: a cycle as soon as possible (at once while waiting,
+    /// right after the running one otherwise), in any mode. In pause mode no motor
+    /// command is sent: the cycle waits for stationary where the gimbal stands.
+    Actions capture_now(TimePoint now);
+
     Phase phase() const { return phase_; }
     ControlMode mode() const { return mode_; }
     std::optional<double> target() const { return target_; }
     std::uint64_t cycle() const { return cycle_; }
     const std::optional<MotorTelemetry>& last_telemetry() const { return last_; }
+    /// The settings in force (stop_delay raised to the 100 ms minimum).
+    const CycleSettings& settings() const { return s_; }
 
-private:
-    // Implementation state: see capture_cycle.cpp.
+  private:
+    void advance(TimePoint now, Actions& out);
+    bool try_start(TimePoint now, Actions& out);
+    bool check_stop(TimePoint now, Actions& out);
+    bool fire_due_trigger(TimePoint now, Actions& out);
+    void begin_cycle(TimePoint now, Actions& out);
+    void end_cycle(TimePoint now);
+    void abort_cycle(std::string reason, Actions& out);
+    bool can_start() const;
+    bool stationary() const;
+    std::string timeout_reason() const;
+
     CycleSettings s_;
     Phase phase_ = Phase::Waiting;
     ControlMode mode_ = ControlMode::Pause;
@@ -92,12 +119,14 @@ private:
     std::uint64_t cycle_ = 0;
     std::optional<MotorTelemetry> last_;
     bool started_ = false;
-    std::optional<TimePoint> next_start_;
+    TimePoint last_now_{};                 // latest time seen: tells whether stop_delay was checked
+    std::optional<TimePoint> next_start_;  // Waiting: when the next cycle is due; none = paused
+    TimePoint cycle_started_{};            // interval is measured start to start
     TimePoint stop_requested_{};
-    std::vector<double> samples_since_stop_;
+    std::deque<double> samples_;  // headings since the stop request, last stable_samples
     int next_trigger_index_ = 0;
     TimePoint next_trigger_at_{};
-    bool restart_after_trigger_ = false;
+    bool run_next_at_once_ = false;  // a change or capture arrived mid-cycle
 };
 
 }  // namespace fg

@@ -1,0 +1,308 @@
+#include "core/capture_cycle.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace fg {
+namespace {
+
+constexpr Millis kMinStopDelay{100};      // DESIGN.md 2.3: never trigger sooner
+constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
+
+// Offset from `from` to `to` around the circle, in (-180, 180].
+double signed_offset_deg(double from, double to) {
+    double d = std::fmod(to - from, 360.0);
+    if (d > 180.0) d -= 360.0;
+    if (d <= -180.0) d += 360.0;
+    return d;
+}
+
+// Width of the arc, centred on the first heading, that holds every heading. It is
+// never smaller than the true smallest arc, and equals it whenever that arc is
+// under 180 degrees, so "spread <= tolerance" is exact for any sane tolerance.
+double circular_spread_deg(const std::deque<double>& headings) {
+    double lo = 0.0;
+    double hi = 0.0;
+    for (double h : headings) {
+        double d = signed_offset_deg(headings.front(), h);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+    return hi - lo;
+}
+
+std::string format_deg(double deg) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", deg);
+    return buf;
+}
+
+void require(bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("capture cycle settings: ") + what);
+}
+
+CycleSettings validated(CycleSettings s) {
+    require(s.interval.count() >= 0, "interval must be >= 0 ms (0 = back to back)");
+    require(s.settle_frames >= 0, "settle_frames must be >= 0");
+    require(s.trigger_spacing.count() >= 0, "trigger_spacing must be >= 0 ms");
+    require(s.stationary_is_moving == 0 || s.stationary_is_moving == 1,
+            "stationary_is_moving must be 0 or 1");
+    require(std::isfinite(s.heading_tolerance_deg) && s.heading_tolerance_deg >= 0.0 &&
+                s.heading_tolerance_deg < 180.0,
+            "heading_tolerance_deg must be in [0, 180)");
+    require(s.stable_samples >= 1, "stable_samples must be >= 1");
+    s.stop_delay = std::max(s.stop_delay, kMinStopDelay);
+    require(s.stop_timeout > s.stop_delay,
+            "stop_timeout must be longer than stop_delay (at least 100 ms)");
+    return s;
+}
+
+double normalized_heading(double deg) {
+    return deg >= 360.0 ? deg - 360.0 : deg;
+}
+
+std::string describe(ControlMode mode, const std::optional<double>& target) {
+    std::string s = to_string(mode);
+    if (mode == ControlMode::Point && target) s += " " + format_deg(*target) + " deg";
+    return s;
+}
+
+}  // namespace
+
+const char* to_string(ControlMode mode) {
+    switch (mode) {
+        case ControlMode::Sweep:
+            return "sweep";
+        case ControlMode::Point:
+            return "point";
+        case ControlMode::Pause:
+            return "pause";
+    }
+    return "?";
+}
+
+CaptureCycle::CaptureCycle(CycleSettings settings) : s_(validated(settings)) {}
+
+Actions CaptureCycle::start(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
+    if (started_) return set_mode(mode, target_deg, now);
+    assert(!target_deg || (*target_deg >= 0.0 && *target_deg < 360.0));
+    started_ = true;
+    mode_ = mode;
+    if (target_deg) target_ = *target_deg;
+    if (mode_ != ControlMode::Pause) next_start_ = now;
+    Actions out;
+    advance(now, out);
+    return out;
+}
+
+Actions CaptureCycle::on_telemetry(const MotorTelemetry& t, TimePoint now) {
+    Actions out;
+    last_ = t;
+    const bool stopping_before = phase_ == Phase::Stopping;
+    const std::uint64_t cycle_before = cycle_;
+    advance(now, out);
+    // A sample that arrives in the call that issued the stop request was measured
+    // before the controller saw it: it does not count.
+    if (phase_ == Phase::Stopping && stopping_before && cycle_ == cycle_before) {
+        samples_.push_back(t.hdg);
+        while (samples_.size() > static_cast<std::size_t>(s_.stable_samples)) {
+            samples_.pop_front();
+        }
+        advance(now, out);
+    }
+    return out;
+}
+
+Actions CaptureCycle::on_tick(TimePoint now) {
+    Actions out;
+    advance(now, out);
+    return out;
+}
+
+Actions CaptureCycle::set_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
+    assert(!target_deg || (*target_deg >= 0.0 && *target_deg < 360.0));
+    Actions out;
+    advance(now, out);  // settle whatever was already due under the old mode
+    const bool target_changed = target_deg && (!target_ || *target_deg != *target_);
+    if (target_deg) target_ = *target_deg;
+    const bool changed = mode != mode_ || (mode == ControlMode::Point && target_changed);
+    mode_ = mode;
+    if (!started_ || !changed) return out;
+
+    const bool run = mode_ != ControlMode::Pause;
+    switch (phase_) {
+        case Phase::Waiting:
+            next_start_ = run ? std::optional<TimePoint>(now) : std::nullopt;
+            break;
+        case Phase::Stopping:
+            abort_cycle("interrupted before the gimbal stopped: control changed to " +
+                            describe(mode_, target_),
+                        out);
+            next_start_ = run ? std::optional<TimePoint>(now) : std::nullopt;
+            run_next_at_once_ = false;  // the new cycle is the one a capture asked for
+            break;
+        case Phase::Triggering:
+            run_next_at_once_ = run;  // the sequence completes first
+            break;
+    }
+    advance(now, out);
+    return out;
+}
+
+Actions CaptureCycle::capture_now(TimePoint now) {
+    Actions out;
+    advance(now, out);
+    if (!started_) return out;
+    if (phase_ == Phase::Waiting) {
+        next_start_ = now;
+    } else {
+        run_next_at_once_ = true;
+    }
+    advance(now, out);
+    return out;
+}
+
+std::optional<TimePoint> CaptureCycle::next_deadline() const {
+    if (!started_) return std::nullopt;
+    switch (phase_) {
+        case Phase::Waiting:
+            if (!next_start_ || !can_start()) return std::nullopt;  // paused / no heading yet
+            return next_start_;
+        case Phase::Stopping: {
+            // Until stop_delay has been checked once, its expiry may start the
+            // triggers; after that only telemetry or the timeout can change anything.
+            const TimePoint delay_at = stop_requested_ + s_.stop_delay;
+            if (last_now_ < delay_at) return delay_at;
+            return stop_requested_ + s_.stop_timeout;
+        }
+        case Phase::Triggering:
+            return next_trigger_at_;
+    }
+    return std::nullopt;
+}
+
+// Carries out everything due at `now`, in order, until nothing more is.
+void CaptureCycle::advance(TimePoint now, Actions& out) {
+    last_now_ = std::max(last_now_, now);
+    for (;;) {
+        bool progressed = false;
+        switch (phase_) {
+            case Phase::Waiting:
+                progressed = try_start(now, out);
+                break;
+            case Phase::Stopping:
+                progressed = check_stop(now, out);
+                break;
+            case Phase::Triggering:
+                progressed = fire_due_trigger(now, out);
+                break;
+        }
+        if (!progressed) return;
+    }
+}
+
+bool CaptureCycle::can_start() const {
+    return mode_ != ControlMode::Point || target_.has_value() || last_.has_value();
+}
+
+bool CaptureCycle::try_start(TimePoint now, Actions& out) {
+    if (!started_ || !next_start_ || *next_start_ > now || !can_start()) return false;
+    begin_cycle(now, out);
+    return true;
+}
+
+void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
+    ++cycle_;
+    phase_ = Phase::Stopping;
+    next_start_.reset();
+    cycle_started_ = now;
+    stop_requested_ = now;
+    samples_.clear();
+    switch (mode_) {
+        case ControlMode::Sweep:
+            out.emplace_back(action::SendCommand{cmd::Stop{}});
+            break;
+        case ControlMode::Point:
+            // Never given a target: hold where the gimbal is, and keep holding there.
+            if (!target_) target_ = normalized_heading(last_->hdg);
+            out.emplace_back(action::SendCommand{cmd::DriveTo{*target_}});
+            break;
+        case ControlMode::Pause:
+            break;  // capture_now: shoot where it stands
+    }
+}
+
+bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
+    if (now >= stop_requested_ + s_.stop_timeout) {
+        abort_cycle(timeout_reason(), out);
+        end_cycle(now);
+        return true;
+    }
+    if (now < stop_requested_ + s_.stop_delay || !stationary()) return false;
+    phase_ = Phase::Triggering;
+    next_trigger_index_ = 0;
+    next_trigger_at_ = now;  // the first trigger at the moment stationary is detected
+    return true;
+}
+
+bool CaptureCycle::stationary() const {
+    if (samples_.size() < static_cast<std::size_t>(s_.stable_samples)) return false;
+    if (last_->is_moving != s_.stationary_is_moving) return false;
+    return circular_spread_deg(samples_) <= s_.heading_tolerance_deg + kHeadingEpsilon;
+}
+
+bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
+    if (now < next_trigger_at_) return false;
+    TriggerTag tag;
+    tag.cycle = cycle_;
+    tag.index = next_trigger_index_;
+    tag.keep = next_trigger_index_ == s_.settle_frames;
+    tag.heading_deg = last_ ? last_->hdg : 0.0;
+    out.emplace_back(action::Trigger{tag});
+    if (tag.keep) {
+        out.emplace_back(action::CycleFinished{cycle_});
+        end_cycle(now);
+    } else {
+        ++next_trigger_index_;
+        // From now, not from the planned time: a late timer never squeezes triggers.
+        next_trigger_at_ = now + s_.trigger_spacing;
+    }
+    return true;
+}
+
+void CaptureCycle::abort_cycle(std::string reason, Actions& out) {
+    out.emplace_back(action::CycleAborted{cycle_, std::move(reason)});
+    phase_ = Phase::Waiting;
+    samples_.clear();
+}
+
+// Schedules the next cycle after one finished or timed out.
+void CaptureCycle::end_cycle(TimePoint now) {
+    phase_ = Phase::Waiting;
+    samples_.clear();
+    if (run_next_at_once_) {
+        run_next_at_once_ = false;
+        next_start_ = now;
+    } else if (mode_ == ControlMode::Pause) {
+        next_start_.reset();
+    } else {
+        next_start_ = std::max(now, cycle_started_ + s_.interval);
+    }
+}
+
+std::string CaptureCycle::timeout_reason() const {
+    std::string r = "stop timeout: gimbal not stationary " +
+                    std::to_string(s_.stop_timeout.count()) + " ms after the stop request";
+    if (samples_.empty() || !last_) {
+        r += " (no telemetry since the stop request";
+        if (last_) r += "; last heading " + format_deg(last_->hdg) + " deg";
+        return r + ")";
+    }
+    return r + " (last heading " + format_deg(last_->hdg) +
+           " deg, is_moving=" + std::to_string(last_->is_moving) + ")";
+}
+
+}  // namespace fg
