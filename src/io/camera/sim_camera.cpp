@@ -1,0 +1,124 @@
+#include "io/camera/sim_camera.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+#include <utility>
+
+namespace fg {
+namespace {
+
+void validate(const SimCameraSettings& s, const std::function<double()>& heading_source) {
+    auto fail = [&](const std::string& what) {
+        throw std::invalid_argument("sim camera '" + s.name + "': " + what);
+    };
+    if (s.name.empty()) fail("name is empty");
+    if (s.width == 0 || s.width > kMaxSceneSide || s.height == 0 || s.height > kMaxSceneSide)
+        fail("size " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", allowed 1.." +
+             std::to_string(kMaxSceneSide) + " per side");
+    if (!(s.scene.fov_deg > 0 && s.scene.fov_deg <= 360))
+        fail("fov_deg = " + std::to_string(s.scene.fov_deg) + ", allowed (0, 360]");
+    if (!heading_source) fail("no heading source");
+}
+
+}  // namespace
+
+SimCamera::SimCamera(SimCameraSettings s, std::function<double()> heading_source)
+    : settings_((validate(s, heading_source), std::move(s))),
+      heading_source_(std::move(heading_source)) {}
+
+SimCamera::~SimCamera() {
+    stop();
+}
+
+void SimCamera::start(Handlers handlers) {
+    if (worker_.joinable()) throw std::logic_error("SimCamera::start: already started");
+    handlers_ = std::move(handlers);
+    {
+        std::lock_guard lock(mutex_);
+        accepting_ = true;
+    }
+    online_ = true;
+    worker_ = std::jthread([this](std::stop_token stop) { run(std::move(stop)); });
+}
+
+void SimCamera::trigger(const TriggerTag& tag) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!accepting_ || pending_.size() >= kMaxPending) {
+            ++dropped_;
+            return;
+        }
+        pending_.push_back(tag);
+    }
+    wake_.notify_one();
+}
+
+void SimCamera::stop() {
+    if (!worker_.joinable()) return;
+    online_ = false;
+    {
+        std::lock_guard lock(mutex_);
+        accepting_ = false;
+        discarded_ += pending_.size();
+        pending_.clear();
+    }
+    worker_.request_stop();  // wakes the worker's wait through the stop token
+    worker_.join();
+}
+
+SimCamera::Stats SimCamera::stats() const {
+    return {delivered_.load(), dropped_.load(), discarded_.load(), failed_.load()};
+}
+
+// Camera thread.
+void SimCamera::run(std::stop_token stop) {
+    if (handlers_.on_state) handlers_.on_state(true, "");
+    for (;;) {
+        TriggerTag tag;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, stop, [&] { return !pending_.empty(); });
+            if (stop.stop_requested()) break;
+            tag = pending_.front();
+            pending_.pop_front();
+        }
+        deliver(tag);
+    }
+    if (handlers_.on_state) handlers_.on_state(false, "stopped");
+}
+
+// Camera thread. Nothing escapes: a failure is counted and logged (rate-limited).
+void SimCamera::deliver(const TriggerTag& tag) {
+    try {
+        Frame frame = make_frame(tag);
+        if (handlers_.on_frame) handlers_.on_frame(std::move(frame));
+        ++delivered_;
+    } catch (const std::exception& e) {
+        ++failed_;
+        if (failure_log_.allow(Clock::now()))
+            spdlog::warn("sim camera {}: frame for cycle {} failed: {} ({} similar suppressed)",
+                         settings_.name, tag.cycle, e.what(), failure_log_.take_suppressed());
+    }
+}
+
+Frame SimCamera::make_frame(const TriggerTag& tag) const {
+    Frame f;
+    f.camera = settings_.name;
+    f.format = settings_.format;
+    f.width = settings_.width;
+    f.height = settings_.height;
+    f.rotate = settings_.rotate;
+    f.tag = tag;
+    if (tag.keep) {
+        // The actual heading now, not the tag's: a camera sees where it points.
+        render_scene(settings_.scene, heading_source_(), f.format, f.width, f.height, f.pixels);
+    } else {
+        f.pixels.assign(static_cast<std::size_t>(f.width) * f.height *
+                            static_cast<std::size_t>(channels(f.format)),
+                        0);
+    }
+    return f;
+}
+
+}  // namespace fg
