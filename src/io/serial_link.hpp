@@ -3,10 +3,22 @@
 // reads, and reopen with backoff when the device disappears or errors.
 //
 // Threads: every handler runs on the io_context's thread (the control loop);
-// the link never blocks it. Lines are delivered without their terminator.
+// the link never blocks it; start/send/stop are called on that thread too (the
+// counters and is_open() may be read from any thread).
+//
+// Lines are delivered without their terminator ("\n" or "\r\n"); empty lines are
+// skipped. Each open flushes the input queue (stale bytes from before the open are
+// dropped) and discards bytes up to the first '\n', since they may be the tail of a
+// line whose head was lost. On a read/write error or EOF the port is closed,
+// on_state(false, "read <path>: <errno text>") is called, and the same path is
+// reopened after reopen_min, doubling up to reopen_max while it keeps failing (a
+// steady_timer, never a blocking sleep). A device missing at start() is handled the
+// same way. Lines queued by send() while closed, or not yet written when the port
+// closes, are dropped and counted.
 
 #include <boost/asio/io_context.hpp>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,10 +34,11 @@ struct SerialSettings {
 };
 
 class SerialLink {
-public:
+  public:
     struct Handlers {
         std::function<void(std::string_view line)> on_line;
-        /// open == false carries the reason (ENOENT, EIO, ...); called on every change.
+        /// open == false carries the reason (ENOENT, EIO, ...); called on every change of
+        /// state or reason (not on each failed retry with the same reason).
         std::function<void(bool open, const std::string& reason)> on_state;
     };
 
@@ -41,10 +54,11 @@ public:
     void stop();
 
     bool is_open() const;
+    /// Successful opens after the first one.
     std::uint64_t reopen_count() const;
     std::uint64_t lines_dropped_while_closed() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

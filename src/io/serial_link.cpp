@@ -1,0 +1,226 @@
+#include "io/serial_link.hpp"
+
+#include <termios.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <boost/asio/serial_port.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/write.hpp>
+#include <cerrno>
+#include <cstring>
+#include <deque>
+#include <optional>
+
+#include "core/line_splitter.hpp"
+
+namespace fg {
+
+namespace asio = boost::asio;
+using boost::system::error_code;
+
+struct SerialLink::Impl {
+    Impl(asio::io_context& io, SerialSettings s, Handlers h)
+        : settings(std::move(s)), handlers(std::move(h)), port(io), reopen_timer(io) {}
+
+    void try_open();
+    bool open_port(std::string& reason);
+    void schedule_reopen();
+    void read_next();
+    void on_bytes(std::string_view bytes);
+    void write_next();
+    void fail(const std::string& what, const error_code& ec);
+    void report(bool open_now, const std::string& reason);
+    void close_port();
+    /// reopen_min, but never 0: a zero backoff would spin on a missing device.
+    std::chrono::milliseconds first_backoff() const {
+        return std::max(settings.reopen_min, std::chrono::milliseconds(1));
+    }
+
+    SerialSettings settings;
+    Handlers handlers;
+    asio::serial_port port;
+    asio::steady_timer reopen_timer;
+    std::optional<LineSplitter> splitter;
+    std::array<char, 1024> buf{};
+    std::deque<std::string> writes;  // front() is in flight while writing
+    bool writing = false;
+    bool running = false;
+    bool synced = false;           // saw the first '\n' since the open
+    std::uint64_t generation = 0;  // bumped on each open: completions of an old port are stale
+    std::chrono::milliseconds backoff{0};
+    std::optional<std::pair<bool, std::string>> reported;  // last on_state call
+    std::atomic<bool> open{false};
+    std::atomic<std::uint64_t> opens{0};
+    std::atomic<std::uint64_t> dropped{0};
+    /// Handlers hold a weak_ptr: a completion queued before destruction finds it expired.
+    std::shared_ptr<int> alive = std::make_shared<int>(0);
+};
+
+SerialLink::SerialLink(asio::io_context& io, SerialSettings settings, Handlers handlers)
+    : impl_(std::make_unique<Impl>(io, std::move(settings), std::move(handlers))) {}
+
+SerialLink::~SerialLink() {
+    impl_->handlers = {};  // no callbacks from a dying object
+    stop();
+}
+
+void SerialLink::start() {
+    if (impl_->running) return;
+    impl_->running = true;
+    impl_->backoff = impl_->first_backoff();
+    impl_->try_open();
+}
+
+void SerialLink::send(std::string line) {
+    Impl& d = *impl_;
+    if (!d.open) {
+        d.dropped.fetch_add(1);
+        return;
+    }
+    d.writes.push_back(std::move(line) + "\n");
+    if (!d.writing) d.write_next();
+}
+
+void SerialLink::stop() {
+    Impl& d = *impl_;
+    if (!d.running) return;
+    d.running = false;
+    d.reopen_timer.cancel();
+    const bool was_open = d.open;
+    d.close_port();
+    if (was_open) d.report(false, "stopped");
+}
+
+bool SerialLink::is_open() const {
+    return impl_->open;
+}
+
+std::uint64_t SerialLink::reopen_count() const {
+    const std::uint64_t n = impl_->opens;
+    return n > 0 ? n - 1 : 0;
+}
+
+std::uint64_t SerialLink::lines_dropped_while_closed() const {
+    return impl_->dropped;
+}
+
+// --- opening and reopening -------------------------------------------------------------
+
+void SerialLink::Impl::try_open() {
+    std::string reason;
+    if (!open_port(reason)) {
+        report(false, reason);
+        schedule_reopen();
+        return;
+    }
+    open = true;
+    ++generation;
+    opens.fetch_add(1);
+    backoff = first_backoff();
+    splitter.emplace();
+    synced = false;
+    report(true, "");
+    read_next();
+}
+
+bool SerialLink::Impl::open_port(std::string& reason) {
+    error_code ec;
+    // The path is opened anew each time, so a by-id or --link symlink that now points to
+    // a different /dev node (after an unplug or a simulator restart) is followed.
+    port.open(settings.device, ec);
+    if (!ec) port.set_option(asio::serial_port_base::baud_rate(settings.baud), ec);
+    if (!ec && ::tcflush(port.native_handle(), TCIFLUSH) != 0) {
+        ec = error_code(errno, boost::system::system_category());
+    }
+    if (!ec) return true;
+    reason = "open " + settings.device + ": " + ec.message();
+    close_port();
+    return false;
+}
+
+void SerialLink::Impl::schedule_reopen() {
+    reopen_timer.expires_after(backoff);
+    backoff = std::max(first_backoff(), std::min(backoff * 2, settings.reopen_max));
+    reopen_timer.async_wait([this, a = std::weak_ptr<int>(alive)](const error_code& ec) {
+        // io_context thread.
+        if (a.expired() || ec || !running) return;
+        try_open();
+    });
+}
+
+void SerialLink::Impl::close_port() {
+    open = false;
+    error_code ignored;
+    port.close(ignored);  // completes pending reads/writes with operation_aborted
+    writing = false;
+    dropped.fetch_add(writes.size());
+    writes.clear();
+}
+
+void SerialLink::Impl::fail(const std::string& what, const error_code& ec) {
+    close_port();
+    report(false, what + " " + settings.device + ": " + ec.message());
+    backoff = first_backoff();
+    if (running) schedule_reopen();
+}
+
+/// on_state only on a change of state or reason, so a device missing for an hour is one call.
+void SerialLink::Impl::report(bool open_now, const std::string& reason) {
+    auto state = std::make_pair(open_now, reason);
+    if (reported == state) return;
+    reported = std::move(state);
+    if (handlers.on_state) handlers.on_state(open_now, reason);
+}
+
+// --- reading and writing ---------------------------------------------------------------
+
+void SerialLink::Impl::read_next() {
+    port.async_read_some(asio::buffer(buf), [this, a = std::weak_ptr<int>(alive), gen = generation](
+                                                const error_code& ec, std::size_t n) {
+        // io_context thread.
+        if (a.expired() || ec == asio::error::operation_aborted || !open || gen != generation)
+            return;
+        if (ec) return fail("read", ec);  // EOF, EIO after an unplug, ...
+        on_bytes(std::string_view(buf.data(), n));
+        if (open) read_next();  // on_line may have stopped the link
+    });
+}
+
+void SerialLink::Impl::on_bytes(std::string_view bytes) {
+    if (!synced) {
+        // The first bytes after an open may be the tail of a line whose head was
+        // flushed or sent before we listened: start at the first line boundary.
+        const auto nl = bytes.find('\n');
+        if (nl == std::string_view::npos) return;
+        synced = true;
+        bytes.remove_prefix(nl + 1);
+    }
+    for (std::string& line : splitter->feed(bytes)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (!line.empty() && handlers.on_line) handlers.on_line(line);
+        if (!open) return;
+    }
+}
+
+void SerialLink::Impl::write_next() {
+    if (writes.empty() || !open) {
+        writing = false;
+        return;
+    }
+    writing = true;
+    asio::async_write(
+        port, asio::buffer(writes.front()),
+        [this, a = std::weak_ptr<int>(alive), gen = generation](const error_code& ec, std::size_t) {
+            // io_context thread.
+            if (a.expired() || ec == asio::error::operation_aborted || !open || gen != generation) {
+                return;
+            }
+            if (ec) return fail("write", ec);
+            writes.pop_front();
+            write_next();
+        });
+}
+
+}  // namespace fg

@@ -1,0 +1,209 @@
+// SerialLink against the real firegimbal-sim process over a pty: valid lines arrive,
+// commands reach the simulator, killing the simulator closes the link, restarting it on
+// the same --link reopens the link by itself, and a device missing at start is retried
+// until it appears.
+
+#include "io/serial_link.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
+#include <condition_variable>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <thread>
+#include <variant>
+
+#include "core/telemetry_codec.hpp"
+#include "tests/support/process.hpp"
+
+namespace fg {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+constexpr auto kTimeout = 10s;
+
+/// What the link reported; filled on the io thread, waited on by the test thread.
+class Recorder {
+  public:
+    void line(std::string_view l) {
+        std::lock_guard lk(m_);
+        lines_.emplace_back(l);
+        cv_.notify_all();
+    }
+    void state(bool open, const std::string& reason) {
+        std::lock_guard lk(m_);
+        states_.emplace_back(open, reason);
+        cv_.notify_all();
+    }
+    /// Waits until pred(lines, states) holds; false on timeout.
+    template <class Pred>
+    bool wait(Pred pred, std::chrono::milliseconds timeout = kTimeout) {
+        std::unique_lock lk(m_);
+        return cv_.wait_for(lk, timeout, [&] { return pred(lines_, states_); });
+    }
+    std::vector<std::string> lines() {
+        std::lock_guard lk(m_);
+        return lines_;
+    }
+    std::vector<std::pair<bool, std::string>> states() {
+        std::lock_guard lk(m_);
+        return states_;
+    }
+
+  private:
+    std::mutex m_;
+    std::condition_variable cv_;
+    std::vector<std::string> lines_;
+    std::vector<std::pair<bool, std::string>> states_;
+};
+
+using Lines = std::vector<std::string>;
+using States = std::vector<std::pair<bool, std::string>>;
+
+int opens(const States& s) {
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](auto& x) { return x.first; }));
+}
+int closes(const States& s) {
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](auto& x) { return !x.first; }));
+}
+
+bool parses(const std::string& line) {
+    return std::holds_alternative<MotorTelemetry>(parse_telemetry(line));
+}
+
+/// The link on an io_context running on its own thread; every call goes through post.
+class LinkFixture : public ::testing::Test {
+  protected:
+    void open_link(const std::string& device) {
+        SerialSettings s;
+        s.device = device;
+        s.reopen_min = 20ms;
+        s.reopen_max = 200ms;
+        link_ = std::make_unique<SerialLink>(
+            io_, s,
+            SerialLink::Handlers{[this](std::string_view l) { rec_.line(l); },
+                                 [this](bool o, const std::string& r) { rec_.state(o, r); }});
+        on_io([this] { link_->start(); });
+    }
+    /// Runs f on the io thread and waits for it.
+    void on_io(std::function<void()> f) {
+        std::promise<void> done;
+        boost::asio::post(io_, [&] {
+            f();
+            done.set_value();
+        });
+        ASSERT_EQ(done.get_future().wait_for(kTimeout), std::future_status::ready);
+    }
+    test::Process start_sim(const fs::path& link, const std::string& log_name) {
+        auto p = test::Process::spawn(
+            {test::bin_path("firegimbal-sim"), "--link", link.string(), "--telemetry-hz", "100",
+             "--slew", "360", "--accel", "3600", "--settle-ms", "50"},
+            dir_.path() / log_name);
+        // The link exists once the pty is open: no event to wait on across processes.
+        EXPECT_TRUE(test::wait_until([&] { return fs::is_symlink(link); }, kTimeout));
+        return p;
+    }
+    void TearDown() override {
+        if (link_) on_io([this] { link_.reset(); });
+        guard_.reset();
+        io_.stop();
+        thread_.join();
+    }
+
+    test::TempDir dir_{"fg-serial"};
+    boost::asio::io_context io_;
+    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> guard_ =
+        boost::asio::make_work_guard(io_);
+    std::thread thread_{[this] { io_.run(); }};
+    Recorder rec_;
+    std::unique_ptr<SerialLink> link_;
+};
+
+TEST_F(LinkFixture, ReceivesValidTelemetryFromTheSimulator) {
+    const fs::path dev = dir_.path() / "ttySIM";
+    auto sim = start_sim(dev, "sim.log");
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return l.size() >= 20; }));
+    for (const auto& line : rec_.lines())
+        EXPECT_TRUE(parses(line)) << line;
+    EXPECT_EQ(rec_.states().front(), std::make_pair(true, std::string()));
+}
+
+TEST_F(LinkFixture, CommandsReachTheSimulator) {
+    const fs::path dev = dir_.path() / "ttySIM";
+    auto sim = start_sim(dev, "sim.log");
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 1; }));
+    on_io([this] { link_->send("kd45"); });
+    ASSERT_TRUE(rec_.wait([](const Lines& lines, const States&) {
+        if (lines.empty()) return false;
+        const auto t = parse_telemetry(lines.back());
+        return std::holds_alternative<MotorTelemetry>(t) && std::get<MotorTelemetry>(t).hdg == 45.0;
+    }));
+    EXPECT_NE(test::read_file(dir_.path() / "sim.log").find("command 'kd45'"), std::string::npos);
+}
+
+TEST_F(LinkFixture, ReopensByItselfWhenTheSimulatorComesBack) {
+    const fs::path dev = dir_.path() / "ttySIM";
+    auto sim = start_sim(dev, "sim1.log");
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return l.size() >= 5; }));
+
+    sim.signal(SIGKILL);  // an unplug: no goodbye, the symlink is left dangling
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) >= 1; }));
+    const auto lost = rec_.states().at(1);
+    EXPECT_FALSE(lost.first);
+    EXPECT_NE(lost.second.find(dev.string()), std::string::npos) << lost.second;
+    const std::size_t before = rec_.lines().size();
+
+    auto sim2 = start_sim(dev, "sim2.log");
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 2; }));
+    ASSERT_TRUE(rec_.wait([&](const Lines& l, const States&) { return l.size() >= before + 5; }));
+    const auto lines = rec_.lines();
+    for (std::size_t i = before; i < lines.size(); ++i)
+        EXPECT_TRUE(parses(lines[i])) << lines[i];
+    EXPECT_EQ(link_->reopen_count(), 1u);
+}
+
+TEST_F(LinkFixture, CleanSimulatorExitClosesTheLinkAndRemovesTheSymlink) {
+    const fs::path dev = dir_.path() / "ttySIM";
+    auto sim = start_sim(dev, "sim.log");
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return !l.empty(); }));
+    sim.signal(SIGTERM);
+    EXPECT_EQ(sim.wait_exit(kTimeout), 0);
+    EXPECT_FALSE(fs::exists(fs::symlink_status(dev)));
+    EXPECT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) >= 1; }));
+    EXPECT_FALSE(link_->is_open());
+}
+
+TEST_F(LinkFixture, RetriesADeviceMissingAtStartUntilItAppears) {
+    const fs::path dev = dir_.path() / "ttyLATE";
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) == 1; }));
+    const auto missing = rec_.states().front();
+    EXPECT_FALSE(missing.first);
+    EXPECT_NE(missing.second.find(dev.string()), std::string::npos) << missing.second;
+    EXPECT_NE(missing.second.find("No such file"), std::string::npos) << missing.second;
+
+    on_io([this] { link_->send("p"); });  // nobody to send to: dropped, counted
+    EXPECT_EQ(link_->lines_dropped_while_closed(), 1u);
+
+    auto sim = start_sim(dev, "sim.log");
+    ASSERT_TRUE(
+        rec_.wait([](const Lines& l, const States& s) { return opens(s) == 1 && l.size() >= 3; }));
+    for (const auto& line : rec_.lines())
+        EXPECT_TRUE(parses(line)) << line;
+    // Repeated failures with the same reason were reported once, not once per retry.
+    EXPECT_EQ(closes(rec_.states()), 1);
+}
+
+}  // namespace
+}  // namespace fg

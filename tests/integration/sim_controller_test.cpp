@@ -1,0 +1,249 @@
+// SimController in-process over a real pty, read by the real SerialLink: telemetry that
+// parses, kd90 driving the heading to 90.00 with is_moving reporting stationary in both
+// polarities, bytes nobody reads dropped without stalling the loop, and the symlink.
+// Then the firegimbal-sim program's command line: first stdout line, exit codes.
+
+#include "sim/sim_controller.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
+#include <condition_variable>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <thread>
+#include <variant>
+
+#include "core/telemetry_codec.hpp"
+#include "io/serial_link.hpp"
+#include "tests/support/process.hpp"
+
+namespace fg {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+constexpr auto kTimeout = 10s;
+
+Config::Sim fast_physics() {
+    Config::Sim s;
+    s.slew_deg_s = 360.0;
+    s.accel_deg_s2 = 3600.0;
+    s.settle_ms = 50;
+    s.telemetry_hz = 100.0;
+    return s;
+}
+
+/// Telemetry and commands seen; filled on the io thread, waited on by the test thread.
+class Recorder {
+  public:
+    void add(std::vector<std::string>& to, std::string_view s) {
+        std::lock_guard lk(m_);
+        to.emplace_back(s);
+        cv_.notify_all();
+    }
+    template <class Pred>
+    bool wait(Pred pred, std::chrono::milliseconds timeout = kTimeout) {
+        std::unique_lock lk(m_);
+        return cv_.wait_for(lk, timeout, pred);
+    }
+    std::vector<std::string> snapshot(const std::vector<std::string>& v) {
+        std::lock_guard lk(m_);
+        return v;
+    }
+    std::vector<std::string> lines, commands;
+
+  private:
+    std::mutex m_;
+    std::condition_variable cv_;
+};
+
+std::optional<MotorTelemetry> parsed(const std::string& line) {
+    const auto r = parse_telemetry(line);
+    if (const auto* t = std::get_if<MotorTelemetry>(&r)) return *t;
+    return std::nullopt;
+}
+
+class SimFixture : public ::testing::Test {
+  protected:
+    void make_sim(int stationary, std::string link = {}, double hz = 100.0) {
+        Config::Sim physics = fast_physics();
+        physics.telemetry_hz = hz;
+        sim_ = std::make_unique<SimController>(io_, physics, stationary, std::move(link));
+        sim_->set_on_command([this](const std::string& c) { rec_.add(rec_.commands, c); });
+        on_io([this] { sim_->start(); });
+    }
+    void attach_link() {
+        SerialSettings s;
+        s.device = sim_->device_path();
+        s.reopen_min = 20ms;
+        link_ = std::make_unique<SerialLink>(
+            io_, s,
+            SerialLink::Handlers{[this](std::string_view l) { rec_.add(rec_.lines, l); },
+                                 [](bool, const std::string&) {}});
+        on_io([this] { link_->start(); });
+    }
+    void on_io(std::function<void()> f) {
+        std::promise<void> done;
+        boost::asio::post(io_, [&] {
+            f();
+            done.set_value();
+        });
+        ASSERT_EQ(done.get_future().wait_for(kTimeout), std::future_status::ready);
+    }
+    void TearDown() override {
+        on_io([this] {
+            link_.reset();
+            sim_.reset();
+        });
+        guard_.reset();
+        io_.stop();
+        thread_.join();
+    }
+
+    boost::asio::io_context io_;
+    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> guard_ =
+        boost::asio::make_work_guard(io_);
+    std::thread thread_{[this] { io_.run(); }};
+    Recorder rec_;
+    std::unique_ptr<SimController> sim_;
+    std::unique_ptr<SerialLink> link_;
+};
+
+TEST_F(SimFixture, StreamsTelemetryThatParses) {
+    make_sim(1);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return rec_.lines.size() >= 10; }));
+    for (const auto& line : rec_.snapshot(rec_.lines)) {
+        const auto t = parsed(line);
+        ASSERT_TRUE(t) << line;
+        EXPECT_EQ(t->hdg, 0.0);
+        EXPECT_EQ(t->is_moving, 1);
+    }
+}
+
+class SimPolarity : public SimFixture, public ::testing::WithParamInterface<int> {};
+
+TEST_P(SimPolarity, Kd90ReachesNinetyAndReportsStationary) {
+    const int stationary = GetParam();
+    make_sim(stationary);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));
+    on_io([this] { link_->send("kd90"); });
+    bool saw_stepping = false;
+    const bool arrived = rec_.wait([&] {
+        for (const auto& line : rec_.lines) {
+            const auto t = parsed(line);
+            if (!t) continue;
+            if (t->is_moving != stationary) saw_stepping = true;
+            if (saw_stepping && t->hdg == 90.0 && t->is_moving == stationary) return true;
+        }
+        return false;
+    });
+    EXPECT_TRUE(saw_stepping) << "is_moving never reported stepping";
+    ASSERT_TRUE(arrived) << "hdg never reached 90.00 while stationary";
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.commands.empty(); }));
+    EXPECT_EQ(rec_.snapshot(rec_.commands).front(), "kd90");
+    EXPECT_NEAR(sim_->heading(), 90.0, MotorModel::kSettleAmplitudeDeg);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPolarities, SimPolarity, ::testing::Values(0, 1));
+
+TEST_F(SimFixture, UnknownCommandsAreCounted) {
+    make_sim(1);
+    attach_link();
+    on_io([this] {
+        link_->send("zz");
+        link_->send("p");
+    });
+    ASSERT_TRUE(rec_.wait([&] { return rec_.commands.size() == 2; }));
+    EXPECT_EQ(rec_.snapshot(rec_.commands), (std::vector<std::string>{"zz", "p"}));
+    EXPECT_EQ(sim_->unknown_commands(), 1u);
+}
+
+TEST_F(SimFixture, UnreadTelemetryIsDroppedAndAClientGetsFreshLines) {
+    make_sim(1, {}, 1000.0);
+    // Nobody reads the slave: its queue fills, then lines are dropped, not blocked on.
+    ASSERT_TRUE(test::wait_until([&] { return sim_->bytes_dropped() > 0; }, 20s));
+    on_io([] {});  // the loop is still responsive
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return rec_.lines.size() >= 3; }));
+    for (const auto& line : rec_.snapshot(rec_.lines))
+        EXPECT_TRUE(parsed(line)) << line;
+}
+
+TEST_F(SimFixture, KeepsASymlinkAndRemovesItOnDestruction) {
+    test::TempDir dir("fg-sim");
+    const fs::path link = dir.path() / "ttySIM";
+    test::write_file(link, "stale");  // replaced, not an error
+    make_sim(1, link.string());
+    EXPECT_EQ(sim_->device_path(), link.string());
+    ASSERT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(fs::read_symlink(link).string().rfind("/dev/pts/", 0), 0u);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));
+    on_io([this] {
+        link_.reset();
+        sim_.reset();
+    });
+    EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
+}
+
+// --- the firegimbal-sim program --------------------------------------------------------
+
+TEST(FiregimbalSim, PrintsTheDevicePathFirstAndExitsZeroOnSigint) {
+    test::TempDir dir("fg-sim");
+    const fs::path link = dir.path() / "ttySIM";
+    const fs::path log = dir.path() / "sim.log";
+    auto sim =
+        test::Process::spawn({test::bin_path("firegimbal-sim"), "--link", link.string()}, log);
+    ASSERT_TRUE(test::wait_until(
+        [&] { return test::read_file(log).find('\n') != std::string::npos; }, kTimeout));
+    const std::string out = test::read_file(log);
+    EXPECT_EQ(out.substr(0, out.find('\n')), link.string());
+    sim.signal(SIGINT);
+    EXPECT_EQ(sim.wait_exit(kTimeout), 0);
+    EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
+}
+
+TEST(FiregimbalSim, BadFlagsExit64NamingTheFlag) {
+    test::TempDir dir("fg-sim");
+    const struct {
+        std::vector<std::string> args;
+        std::string says;
+    } cases[] = {
+        {{"--slew", "0"}, "--slew = 0: out of range, allowed (0, 720]"},
+        {{"--stationary-is-moving", "2"}, "--stationary-is-moving = 2: allowed 0 or 1"},
+        {{"--start-heading", "360"}, "--start-heading = 360: out of range, allowed [0, 360)"},
+        {{"--telemetry-hz", "fast"}, "--telemetry-hz"},
+        {{"--no-such-flag"}, "no-such-flag"},
+    };
+    int i = 0;
+    for (const auto& c : cases) {
+        const fs::path log = dir.path() / ("bad" + std::to_string(i++) + ".log");
+        std::vector<std::string> argv{test::bin_path("firegimbal-sim")};
+        argv.insert(argv.end(), c.args.begin(), c.args.end());
+        auto p = test::Process::spawn(argv, log);
+        EXPECT_EQ(p.wait_exit(kTimeout), 64) << c.says;
+        EXPECT_NE(test::read_file(log).find(c.says), std::string::npos) << test::read_file(log);
+    }
+}
+
+TEST(FiregimbalSim, HelpListsTheFlagsAndExitsZero) {
+    test::TempDir dir("fg-sim");
+    const fs::path log = dir.path() / "help.log";
+    auto p = test::Process::spawn({test::bin_path("firegimbal-sim"), "--help"}, log);
+    EXPECT_EQ(p.wait_exit(kTimeout), 0);
+    const std::string help = test::read_file(log);
+    for (const char* flag : {"--link", "--telemetry-hz", "--slew", "--accel", "--settle-ms",
+                             "--step", "--stationary-is-moving", "--start-heading", "--version"})
+        EXPECT_NE(help.find(flag), std::string::npos) << flag;
+}
+
+}  // namespace
+}  // namespace fg
