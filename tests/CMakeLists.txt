@@ -18,6 +18,10 @@ function(fg_add_tests layer libs)
         get_filename_component(name ${file} NAME_WE)
         add_executable(${name} ${file})
         target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
+        # Integration and e2e tests start the real programs: build them first.
+        if(NOT layer STREQUAL "unit")
+            add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl)
+        endif()
         gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
                              PROPERTIES LABELS ${layer})
     endforeach()

@@ -34,21 +34,21 @@ CycleSettings cycle_settings(const Config& c) {
     return s;
 }
 
+// CaptureCycle refuses inconsistent timing (e.g. a stop timeout not longer
+// than the stop delay); at start-up that is a configuration error.
+CycleSettings checked_cycle_settings(const Config& c) {
+    const CycleSettings s = cycle_settings(c);
+    try {
+        CaptureCycle probe(s);
+    } catch (const std::invalid_argument& e) {
+        throw ConfigError(std::string("[motion]/[capture] timing: ") + e.what());
+    }
+    return s;
+}
+
 int worker_count(int configured) {
     if (configured > 0) return configured;
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
-const char* mode_name(ControlMode m) {
-    switch (m) {
-        case ControlMode::Sweep:
-            return "sweep";
-        case ControlMode::Point:
-            return "point";
-        case ControlMode::Pause:
-            return "pause";
-    }
-    return "pause";
 }
 
 // With no [camera.*] section, --sim uses RGB, ACR and NIR simulated cameras.
@@ -85,6 +85,7 @@ Daemon::Daemon(DaemonOptions options)
     }
     SerialSettings ss;
     ss.device = sim_ ? sim_->device_path() : c.serial.device;
+    serial_device_ = ss.device;
     ss.baud = c.serial.baud;
     ss.reopen_max = ms_from_s(c.serial.reopen_max_s);
     serial_ = std::make_unique<SerialLink>(
@@ -94,7 +95,7 @@ Daemon::Daemon(DaemonOptions options)
             [this](bool open, const std::string& r) { on_serial_state(open, r); }});
     auto send = [this](const std::string& line) { serial_->send(line); };
     capture_ = std::make_unique<CaptureDriver>(
-        io_, cycle_settings(c),
+        io_, checked_cycle_settings(c),
         CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
                              [this](std::uint64_t) { ++counters_.cycles_completed; },
                              [this](std::uint64_t cycle, const std::string& reason) {
@@ -206,7 +207,7 @@ void Daemon::on_line(std::string_view line) {
 void Daemon::on_serial_state(bool open, const std::string& reason) {
     serial_open_ = open;
     if (open) {
-        spdlog::info("serial: {} open", opt_.config.serial.device);
+        spdlog::info("serial: {} open", serial_device_);
     } else {
         ++counters_.serial_reopens;
         record_error("serial: " + reason);
@@ -304,7 +305,7 @@ StatusReport Daemon::status() const {
     s.tower = opt_.config.tower.name;
     s.version = FG_VERSION;
     const CaptureCycle& cycle = capture_->cycle();
-    s.mode = paused_for_homing_ ? "pause" : mode_name(cycle.mode());
+    s.mode = paused_for_homing_ ? "pause" : to_string(cycle.mode());
     s.target_heading = cycle.mode() == ControlMode::Point ? cycle.target() : std::nullopt;
     s.telemetry = cycle.last_telemetry();
     s.serial_open = serial_open_;

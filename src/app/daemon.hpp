@@ -87,6 +87,7 @@ class Daemon {
     std::optional<double> target_heading_;
     bool paused_for_homing_ = false;
     bool serial_open_ = false;
+    std::string serial_device_;
     Counters counters_;
     std::string last_error_;
     KeyedRateLimiter log_limiter_;

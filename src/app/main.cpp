@@ -9,6 +9,7 @@
 #include "app/config_file.hpp"
 #include "app/daemon.hpp"
 #include "app/logging.hpp"
+#include "core/config_parser.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
         return kExUsage;
     }
     if (cli.show_help) {
-        std::cout << cli.help_text;
+        std::cout << cli.help_text << "\nConfiguration keys (file or --set SECTION.KEY=VALUE):\n"
+                  << fg::describe_keys();
         return 0;
     }
     if (cli.show_version) {
