@@ -9,6 +9,7 @@
 // control loop thread. No call here waits on a Paho token.
 
 #include <boost/asio/io_context.hpp>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -26,12 +27,14 @@ struct MqttSettings {
     int keepalive_s = 30;
     std::chrono::milliseconds reconnect_min{500};
     std::chrono::milliseconds reconnect_max{30000};
-    std::string availability_topic;  ///< GGS/FWT/<tower>/Availability
+    /// How long one attempt waits for CONNACK (a frozen broker accepts TCP but never answers).
+    std::chrono::milliseconds connect_timeout{10000};
+    std::string availability_topic;          ///< GGS/FWT/<tower>/Availability
     std::vector<std::string> subscriptions;  ///< QoS 1
 };
 
 class MqttLink {
-public:
+  public:
     struct Handlers {
         std::function<void()> on_connected;
         std::function<void(const std::string& reason)> on_disconnected;
@@ -44,15 +47,21 @@ public:
     };
 
     virtual ~MqttLink() = default;
+    /// Begin connecting (and keep reconnecting with backoff). Call once, on the io thread.
     virtual void start() = 0;
+    /// Whether the broker session is up (as last seen by the io thread); any thread.
     virtual bool connected() const = 0;
     /// Non-blocking; the outcome arrives as on_delivered / on_failed with the returned id.
+    /// Ids increase from 1. While disconnected it fails at once (on_failed is posted,
+    /// never called inside publish). Call on the io thread.
     virtual std::uint64_t publish(const std::string& topic, const std::string& payload, int qos,
                                   bool retain) = 0;
     /// Publish retained `offline`, disconnect; waits at most `timeout` (call off any Paho thread).
     virtual void stop(std::chrono::milliseconds timeout) = 0;
 };
 
+/// Throws std::invalid_argument naming the setting when `settings` cannot work
+/// (no URI, an unknown scheme, backoff bounds out of order).
 std::unique_ptr<MqttLink> make_paho_link(boost::asio::io_context& io, MqttSettings settings,
                                          MqttLink::Handlers handlers);
 

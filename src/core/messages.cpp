@@ -1,0 +1,94 @@
+#include "core/messages.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace fg {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Strings come from config and error text; replace invalid UTF-8 instead of
+// throwing, so building a message can never fail at run time.
+std::string dump(const Json& j) {
+    return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+Json telemetry_json(const MotorTelemetry& t) {
+    Json j;
+    j["Xenc"] = t.Xenc;
+    j["Xerr"] = t.Xerr;
+    j["sgt_val"] = t.sgt_val;
+    j["sgt_stat"] = t.sgt_stat;
+    j["is_moving"] = t.is_moving;
+    j["control_status"] = t.control_status;
+    j["hdg"] = t.hdg;
+    j["deviation_warn"] = t.deviation_warn;
+    j["humid"] = t.humid;
+    j["temp"] = t.temp;
+    j["fan_pwm"] = t.fan_pwm;
+    return j;
+}
+
+Json counters_json(const Counters& c) {
+    Json j;
+    j["telemetry_lines"] = c.telemetry_lines;
+    j["telemetry_rejected"] = c.telemetry_rejected;
+    j["frames_saved"] = c.frames_saved;
+    j["frames_dropped"] = c.frames_dropped;
+    j["frames_failed"] = c.frames_failed;
+    j["events_published"] = c.events_published;
+    j["events_dropped"] = c.events_dropped;
+    j["cycles_completed"] = c.cycles_completed;
+    j["cycles_aborted"] = c.cycles_aborted;
+    j["serial_reopens"] = c.serial_reopens;
+    return j;
+}
+
+// An empty std::map must still serialise as {} (nlohmann's default null would not).
+template <typename Map>
+Json map_json(const Map& m) {
+    Json j = Json::object();
+    for (const auto& [name, value] : m)
+        j[name] = value;
+    return j;
+}
+
+}  // namespace
+
+std::string to_json(const CamEvent& e) {
+    Json j;
+    j["tower"] = e.tower;
+    j["camera"] = e.camera;
+    j["heading"] = e.heading;
+    j["timestamp"] = e.timestamp;
+    j["file"] = e.file;
+    j["bytes"] = e.bytes;
+    j["width"] = e.width;
+    j["height"] = e.height;
+    j["cycle"] = e.cycle;
+    return dump(j);
+}
+
+std::string to_json(const StatusReport& s) {
+    Json j;
+    j["tower"] = s.tower;
+    j["version"] = s.version;
+    j["mode"] = s.mode;
+    j["target_heading"] = s.target_heading ? Json(*s.target_heading) : Json(nullptr);
+    j["telemetry"] = s.telemetry ? telemetry_json(*s.telemetry) : Json(nullptr);
+    j["serial_open"] = s.serial_open;
+    j["cameras_online"] = map_json(s.cameras_online);
+    j["queue_depths"] = map_json(s.queue_depths);
+    j["outbox_depth"] = s.outbox_depth;
+    j["counters"] = counters_json(s.counters);
+    j["last_error"] = s.last_error.empty() ? Json(nullptr) : Json(s.last_error);
+    j["uptime_s"] = s.uptime_s;
+    return dump(j);
+}
+
+std::string topic_for(const std::string& tower, const std::string& leaf) {
+    return "GGS/FWT/" + tower + "/" + leaf;
+}
+
+}  // namespace fg

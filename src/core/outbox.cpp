@@ -1,0 +1,96 @@
+#include "core/outbox.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace fg {
+
+// Invariant: the in-flight entries are a prefix of entries_ (take_next takes
+// the first queued entry, retry moves its entry to the front of the queued
+// part). So the in-flight count is a binary search, not a scan of a backlog
+// that can hold a million messages.
+
+namespace {
+
+template <typename Deque>
+auto first_queued(Deque& entries) {
+    return std::partition_point(entries.begin(), entries.end(),
+                                [](const auto& e) { return e.in_flight; });
+}
+
+template <typename Deque>
+auto find_seq(Deque& entries, std::uint64_t seq) {
+    // Acks arrive roughly in order, so the entry is almost always near the front.
+    return std::find_if(entries.begin(), entries.end(),
+                        [seq](const auto& e) { return e.msg.seq == seq; });
+}
+
+}  // namespace
+
+Outbox::Outbox(std::size_t max_messages, std::size_t max_in_flight)
+    : max_messages_(max_messages), max_in_flight_(max_in_flight) {
+    if (max_messages == 0) {
+        throw std::invalid_argument("Outbox: max_messages must be at least 1, got 0");
+    }
+    if (max_in_flight == 0) {
+        throw std::invalid_argument("Outbox: max_in_flight must be at least 1, got 0");
+    }
+}
+
+std::uint64_t Outbox::push(std::string topic, std::string payload) {
+    if (entries_.size() >= max_messages_) {
+        // The oldest goes, even when in flight: a later ack or retry for it is
+        // then unknown and ignored, so it is never sent again.
+        entries_.pop_front();
+        ++dropped_;
+    }
+    const std::uint64_t seq = next_seq_++;
+    entries_.push_back(Entry{OutboxMessage{seq, std::move(topic), std::move(payload)}, false});
+    return seq;
+}
+
+std::optional<OutboxMessage> Outbox::take_next() {
+    auto it = first_queued(entries_);
+    if (it == entries_.end()) return std::nullopt;
+    if (static_cast<std::size_t>(it - entries_.begin()) >= max_in_flight_) return std::nullopt;
+    it->in_flight = true;
+    return it->msg;
+}
+
+void Outbox::acknowledge(std::uint64_t seq) {
+    // Also honoured for a message back in the queue after connection_lost:
+    // the broker has it, so sending it again would only duplicate it.
+    auto it = find_seq(entries_, seq);
+    if (it != entries_.end()) entries_.erase(it);
+}
+
+void Outbox::retry(std::uint64_t seq) {
+    auto it = find_seq(entries_, seq);
+    if (it == entries_.end() || !it->in_flight) return;
+    Entry entry = std::move(*it);
+    entry.in_flight = false;
+    entries_.erase(it);
+    entries_.insert(first_queued(entries_), std::move(entry));
+}
+
+void Outbox::connection_lost() {
+    for (auto& e : entries_)
+        e.in_flight = false;
+    // Undo any reordering by retry(): resend strictly in push order.
+    std::stable_sort(entries_.begin(), entries_.end(),
+                     [](const Entry& a, const Entry& b) { return a.msg.seq < b.msg.seq; });
+}
+
+std::size_t Outbox::size() const {
+    return entries_.size();
+}
+
+std::size_t Outbox::in_flight() const {
+    return static_cast<std::size_t>(first_queued(entries_) - entries_.begin());
+}
+
+std::uint64_t Outbox::dropped() const {
+    return dropped_;
+}
+
+}  // namespace fg

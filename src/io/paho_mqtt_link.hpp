@@ -1,0 +1,37 @@
+#pragma once
+// MqttLink over Paho C++ async_client (see io/mqtt_link.hpp for the contract).
+//
+// No Paho persistence and no Paho offline buffer: the daemon's Outbox is the
+// only buffer, because Paho silently loses in-flight QoS 1 messages when the
+// broker comes back without the session (DESIGN.md part 4). The link reports
+// every publish it has handed to Paho as failed when the connection drops, so
+// the Outbox sends it again; a late Paho completion for it is ignored.
+
+#include <memory>
+
+#include "io/mqtt_link.hpp"
+
+namespace fg {
+
+class PahoMqttLink final : public MqttLink {
+  public:
+    PahoMqttLink(boost::asio::io_context& io, MqttSettings settings, Handlers handlers);
+    ~PahoMqttLink() override;
+    PahoMqttLink(const PahoMqttLink&) = delete;
+    PahoMqttLink& operator=(const PahoMqttLink&) = delete;
+
+    void start() override;
+    bool connected() const override;
+    std::uint64_t publish(const std::string& topic, const std::string& payload, int qos,
+                          bool retain) override;
+    void stop(std::chrono::milliseconds timeout) override;
+
+    struct Core;
+
+  private:
+    // Shared so closures posted by Paho threads can tell (weak_ptr) that the
+    // link is gone; only this object owns it.
+    std::shared_ptr<Core> core_;
+};
+
+}  // namespace fg

@@ -1,0 +1,155 @@
+// CamEvent / Status JSON: exact field names, types and order (a ground-station contract).
+
+#include "core/messages.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace fg {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::vector<std::string> keys(const Json& j) {
+    std::vector<std::string> out;
+    for (const auto& item : j.items())
+        out.push_back(item.key());
+    return out;
+}
+
+using Keys = std::vector<std::string>;
+
+CamEvent sample_event() {
+    CamEvent e;
+    e.tower = "T01";
+    e.camera = "RGB";
+    e.heading = 1234;
+    e.timestamp = 1765572000123;
+    e.file = "RGB/1765572000123.jxl";
+    e.bytes = 812345;
+    e.width = 2056;
+    e.height = 2464;
+    e.cycle = 17;
+    return e;
+}
+
+TEST(Messages, CamEventIsExactlyTheDocumentedText) {
+    EXPECT_EQ(to_json(sample_event()),
+              R"({"tower":"T01","camera":"RGB","heading":1234,"timestamp":1765572000123,)"
+              R"("file":"RGB/1765572000123.jxl","bytes":812345,"width":2056,"height":2464,)"
+              R"("cycle":17})");
+}
+
+TEST(Messages, CamEventFieldTypes) {
+    const Json j = Json::parse(to_json(sample_event()));
+    EXPECT_TRUE(j["heading"].is_number_integer());
+    EXPECT_TRUE(j["timestamp"].is_number_integer());
+    EXPECT_EQ(j["timestamp"].get<std::int64_t>(), 1765572000123);
+    EXPECT_TRUE(j["bytes"].is_number_integer());
+    EXPECT_TRUE(j["file"].is_string());
+}
+
+StatusReport sample_status() {
+    StatusReport s;
+    s.tower = "T01";
+    s.version = "0.1.0";
+    s.mode = "point";
+    s.target_heading = 123.4;
+    MotorTelemetry t;
+    t.Xenc = 1000;
+    t.Xerr = -2;
+    t.sgt_val = 300;
+    t.sgt_stat = 0;
+    t.is_moving = 1;
+    t.control_status = 4;
+    t.hdg = 123.5;
+    t.deviation_warn = 0;
+    t.humid = 40.5;
+    t.temp = 21.25;
+    t.fan_pwm = 128;
+    s.telemetry = t;
+    s.serial_open = true;
+    s.cameras_online = {{"RGB", true}, {"NIR", false}};
+    s.queue_depths = {{"RGB", 2}, {"NIR", 0}};
+    s.outbox_depth = 5;
+    s.counters.telemetry_lines = 10;
+    s.counters.events_dropped = 3;
+    s.last_error = "camera NIR lost";
+    s.uptime_s = 12.5;
+    return s;
+}
+
+TEST(Messages, StatusFieldsInOrder) {
+    const Json j = Json::parse(to_json(sample_status()));
+    EXPECT_EQ(keys(j), (Keys{"tower", "version", "mode", "target_heading", "telemetry",
+                             "serial_open", "cameras_online", "queue_depths", "outbox_depth",
+                             "counters", "last_error", "uptime_s"}));
+    EXPECT_EQ(j["tower"], "T01");
+    EXPECT_EQ(j["version"], "0.1.0");
+    EXPECT_EQ(j["mode"], "point");
+    EXPECT_DOUBLE_EQ(j["target_heading"].get<double>(), 123.4);
+    EXPECT_EQ(j["serial_open"], true);
+    EXPECT_EQ(j["outbox_depth"], 5);
+    EXPECT_EQ(j["last_error"], "camera NIR lost");
+    EXPECT_DOUBLE_EQ(j["uptime_s"].get<double>(), 12.5);
+}
+
+TEST(Messages, StatusTelemetryUsesProtocolNames) {
+    const Json t = Json::parse(to_json(sample_status()))["telemetry"];
+    EXPECT_EQ(keys(t), (Keys{"Xenc", "Xerr", "sgt_val", "sgt_stat", "is_moving", "control_status",
+                             "hdg", "deviation_warn", "humid", "temp", "fan_pwm"}));
+    EXPECT_EQ(t["Xenc"], 1000);
+    EXPECT_EQ(t["Xerr"], -2);
+    EXPECT_TRUE(t["Xenc"].is_number_integer());
+    EXPECT_TRUE(t["is_moving"].is_number_integer());
+    EXPECT_DOUBLE_EQ(t["hdg"].get<double>(), 123.5);
+    EXPECT_DOUBLE_EQ(t["temp"].get<double>(), 21.25);
+    EXPECT_EQ(t["fan_pwm"], 128);
+}
+
+TEST(Messages, StatusCamerasQueuesAndCounters) {
+    const Json j = Json::parse(to_json(sample_status()));
+    EXPECT_EQ(j["cameras_online"]["RGB"], true);
+    EXPECT_EQ(j["cameras_online"]["NIR"], false);
+    EXPECT_EQ(j["queue_depths"]["RGB"], 2);
+    EXPECT_EQ(j["queue_depths"]["NIR"], 0);
+    EXPECT_EQ(keys(j["counters"]),
+              (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
+                    "frames_failed", "events_published", "events_dropped", "cycles_completed",
+                    "cycles_aborted", "serial_reopens"}));
+    EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
+    EXPECT_EQ(j["counters"]["events_dropped"], 3);
+}
+
+TEST(Messages, StatusNullsBeforeFirstTelemetryAndWithoutTarget) {
+    StatusReport s;
+    s.tower = "T01";
+    s.mode = "sweep";
+    const Json j = Json::parse(to_json(s));
+    EXPECT_TRUE(j["telemetry"].is_null());
+    EXPECT_TRUE(j["target_heading"].is_null());
+    EXPECT_TRUE(j["last_error"].is_null());
+    // No cameras yet: still objects, so clients can iterate them.
+    EXPECT_TRUE(j["cameras_online"].is_object());
+    EXPECT_TRUE(j["cameras_online"].empty());
+    EXPECT_TRUE(j["queue_depths"].is_object());
+}
+
+TEST(Messages, InvalidUtf8IsReplacedNotThrown) {
+    StatusReport s;
+    s.last_error = std::string("bad \xff byte");
+    std::string out;
+    EXPECT_NO_THROW(out = to_json(s));
+    EXPECT_TRUE(Json::parse(out)["last_error"].is_string());
+}
+
+TEST(Messages, TopicFor) {
+    EXPECT_EQ(topic_for("T01", "CamEvent"), "GGS/FWT/T01/CamEvent");
+    EXPECT_EQ(topic_for("west-2", "Availability"), "GGS/FWT/west-2/Availability");
+}
+
+}  // namespace
+}  // namespace fg
