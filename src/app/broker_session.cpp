@@ -44,7 +44,8 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
       tower_(config.tower.name),
       hooks_(std::move(hooks)),
       outbox_(static_cast<std::size_t>(config.mqtt.outbox_max), kMaxInFlight),
-      flush_timer_(io) {
+      flush_timer_(io),
+      retry_timer_(io) {
     MqttLink::Handlers h;
     h.on_connected = [this] {
         hooks_.on_connection(true, "");
@@ -106,6 +107,13 @@ void BrokerSession::on_failed(std::uint64_t id, const std::string& reason) {
     spdlog::debug("mqtt: CamEvent {} not delivered ({}), will resend", it->second, reason);
     outbox_.retry(it->second);
     seq_by_publish_id_.erase(it);
+    // Still connected: resend after a pause, so a message the broker keeps
+    // refusing cannot spin the loop.
+    if (!link_->connected()) return;
+    retry_timer_.expires_after(std::chrono::seconds(1));
+    retry_timer_.async_wait([this](const boost::system::error_code& ec) {
+        if (!ec) pump();
+    });
 }
 
 void BrokerSession::on_disconnected(const std::string& reason) {

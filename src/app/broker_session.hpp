@@ -62,6 +62,7 @@ class BrokerSession {
     std::uint64_t events_published_ = 0;
     std::function<void()> flushed_;
     boost::asio::steady_timer flush_timer_;
+    boost::asio::steady_timer retry_timer_;
 };
 
 }  // namespace fg

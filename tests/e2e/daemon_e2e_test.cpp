@@ -194,6 +194,63 @@ TEST_F(DaemonE2E, CapturesEveryCameraAndFollowsOperatorControl) {
     EXPECT_TRUE(offline->retained);
 }
 
+std::vector<fs::path> saved_files(const fs::path& root) {
+    std::vector<fs::path> v;
+    if (!fs::exists(root)) return v;
+    for (const auto& f : fs::recursive_directory_iterator(root)) {
+        if (f.is_regular_file() && f.path().extension() == ".jxl") v.push_back(f.path());
+    }
+    return v;
+}
+
+// The broker is down while the tower works: images are still saved, and once
+// the broker is back every one of them is announced, in order per camera.
+TEST(DaemonBrokerOutage, KeepsCapturingAndAnnouncesEveryFileAfterTheBrokerReturns) {
+    TempDir dir("fg-e2e-outage");
+    Mosquitto broker(Mosquitto::Options{.persistence = true, .extra_config = {}});
+    broker.start();
+    // A ground station with a persistent session: the broker keeps its
+    // CamEvents while it is away, so none can slip past the test.
+    MqttProbe station("fg-e2e-station");
+    station.set_clean_session(false);
+    station.connect(broker.uri());
+    station.subscribe(kPrefix + "CamEvent", 1);
+    station.disconnect();
+    broker.stop();
+
+    const fs::path storage = dir.path() / "images";
+    write_file(dir.path() / "firegimbal.ini", test_config(storage, broker.uri()));
+    auto daemon = Process::spawn(
+        {bin_path("firegimbal"), "--sim", "-c", (dir.path() / "firegimbal.ini").string()},
+        dir.path() / "firegimbal.log");
+    ASSERT_TRUE(wait_until([&] { return saved_files(storage).size() >= 6; }, 60s))
+        << read_file(dir.path() / "firegimbal.log");
+    const std::vector<fs::path> saved_while_down = saved_files(storage);
+
+    broker.start();
+    station.connect(broker.uri());
+    for (const auto& file : saved_while_down) {
+        const std::string rel = fs::relative(file, storage).string();
+        auto e = station.wait_for(
+            [&](const Received& r) {
+                return r.payload.find("\"" + rel + "\"") != std::string::npos;
+            },
+            30s);
+        EXPECT_TRUE(e) << "no CamEvent for " << rel << "\n"
+                       << read_file(dir.path() / "firegimbal.log");
+    }
+    std::map<std::string, long long> last_timestamp;
+    for (const auto& r : station.messages()) {
+        const auto j = nlohmann::json::parse(r.payload);
+        const std::string cam = j.at("camera");
+        EXPECT_GT(j.at("timestamp").get<long long>(), last_timestamp[cam])
+            << "out of order: " << cam;
+        last_timestamp[cam] = j.at("timestamp");
+    }
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.wait_exit(20s), 0);
+}
+
 TEST_F(DaemonE2E, GarbledCommandLineFlagExitsWithUsageError) {
     auto daemon = start_daemon({"--no-such-flag"});
     EXPECT_EQ(daemon.wait_exit(10s), 64);

@@ -43,7 +43,7 @@ void MqttProbe::connect(const std::string& uri, std::chrono::milliseconds timeou
         on_message(Received{m->get_topic(), m->to_string(), m->is_retained()});
     });
     mqtt::connect_options opts;
-    opts.set_clean_session(true);
+    opts.set_clean_session(clean_session_);
     opts.set_keep_alive_interval(30);
     await(client_->connect(opts), timeout, "connect to " + uri);
 }

@@ -52,6 +52,9 @@ class MqttProbe {
     void publish(const std::string& topic, const std::string& payload, int qos = 1,
                  bool retain = false, std::chrono::milliseconds timeout = std::chrono::seconds(5));
     void disconnect();
+    /// false: a persistent session (fixed client id), so a broker with
+    /// persistence queues QoS 1 messages for this probe while it is away.
+    void set_clean_session(bool clean) { clean_session_ = clean; }
 
     /// The first message received so far (oldest first) or arriving within
     /// `timeout` that satisfies pred; nullopt on timeout. Call clear() first
@@ -69,6 +72,7 @@ class MqttProbe {
     void on_message(Received r);  // Threads: a Paho thread
 
     std::string client_id_;
+    bool clean_session_ = true;
     std::unique_ptr<mqtt::async_client> client_;
     mutable std::mutex mutex_;
     std::condition_variable arrived_;
