@@ -82,6 +82,12 @@ void BrokerSession::publish_status(const std::string& json) {
     link_->publish(topic_for(tower_, "Status"), json, 1, true);
 }
 
+void BrokerSession::publish_direct(const std::string& leaf, const std::string& payload, int qos,
+                                   bool retain) {
+    if (!link_->connected()) return;
+    link_->publish(topic_for(tower_, leaf), payload, qos, retain);
+}
+
 // Sends queued CamEvents in order while the in-flight window allows.
 void BrokerSession::pump() {
     if (!link_->connected()) return;

@@ -36,6 +36,8 @@ class BrokerSession {
     void start();
     void publish_event(const CamEvent& event);
     void publish_status(const std::string& json);
+    /// A message that needs no outbox (an ack, a reply): sent now if connected, else dropped.
+    void publish_direct(const std::string& leaf, const std::string& payload, int qos, bool retain);
     /// Calls `done` once every CamEvent is acknowledged, or after `max_wait`.
     void flush_then(std::chrono::milliseconds max_wait, std::function<void()> done);
     /// Publishes `offline` and disconnects (bounded wait).

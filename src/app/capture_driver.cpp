@@ -32,6 +32,11 @@ void CaptureDriver::set_mode(ControlMode mode, std::optional<double> target_deg)
     execute(cycle_.set_mode(mode, target_deg, Clock::now()));
 }
 
+void CaptureDriver::capture_now() {
+    if (!running_) return;
+    execute(cycle_.capture_now(Clock::now()));
+}
+
 void CaptureDriver::stop() {
     running_ = false;
     timer_.cancel();

@@ -31,7 +31,10 @@ class CaptureDriver {
     void start(ControlMode mode, std::optional<double> target_deg);
     void on_telemetry(const MotorTelemetry& t);
     void set_mode(ControlMode mode, std::optional<double> target_deg);
+    /// One capture cycle now, whatever the mode (the `capture` command).
+    void capture_now();
     void stop();
+    bool running() const { return running_; }
 
     const CaptureCycle& cycle() const { return cycle_; }
 

@@ -171,19 +171,13 @@ void Daemon::start() {
             }});
     }
     arm_status_timer();
-    if (opt_.init) {
-        paused_for_homing_ = true;
-        homing_->start([this] {
-            paused_for_homing_ = false;
-            begin_capture();
-        });
-        return;
-    }
+    if (opt_.init) return run_homing();
     begin_capture();
 }
 
 void Daemon::begin_capture() {
-    const ControlMode mode = control_code_ == 1 ? ControlMode::Point : ControlMode::Sweep;
+    ControlMode mode = control_code_ == 1 ? ControlMode::Point : ControlMode::Sweep;
+    if (operator_paused_) mode = ControlMode::Pause;
     capture_->start(mode, target_heading_);
     publish_status();
 }
@@ -265,6 +259,7 @@ void Daemon::on_control(const std::string& leaf, const std::string& payload, boo
         if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
         if (std::get<int>(parsed) == control_code_) return;  // retained redelivery: desired state
         control_code_ = std::get<int>(parsed);
+        operator_paused_ = false;
     } else if (leaf == "TargetHDG") {
         const auto parsed = parse_target_heading(payload);
         if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
@@ -279,9 +274,9 @@ void Daemon::on_control(const std::string& leaf, const std::string& payload, boo
 
 void Daemon::apply_control() {
     if (paused_for_homing_) return;  // applied when homing ends
-    const bool point = control_code_ == 1;
-    // Directed mode only moves when there is a target to point at.
-    capture_->set_mode(point ? ControlMode::Point : ControlMode::Sweep, target_heading_);
+    ControlMode mode = control_code_ == 1 ? ControlMode::Point : ControlMode::Sweep;
+    if (operator_paused_) mode = ControlMode::Pause;
+    capture_->set_mode(mode, target_heading_);
     publish_status();
 }
 

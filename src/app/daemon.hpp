@@ -24,6 +24,7 @@
 #include "app/sim_tower.hpp"
 #include "core/config.hpp"
 #include "core/messages.hpp"
+#include "core/operator_command.hpp"
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
@@ -46,6 +47,9 @@ class Daemon {
     ~Daemon();
     /// Runs until SIGINT/SIGTERM; returns the process exit code.
     int run();
+    /// Carries out an operator command from any source (MQTT, console);
+    /// control thread only. `source` names it in the log ("mqtt", "console").
+    CommandResult execute(const OperatorCommand& command, const std::string& source);
 
   private:
     void build_cameras();
@@ -60,6 +64,13 @@ class Daemon {
     void on_encode_failed(const std::string& camera, const std::string& error);
     void on_control(const std::string& leaf, const std::string& payload, bool retained);
     void apply_control();
+    CommandResult run_command(const op::Point& c);
+    CommandResult run_command(const op::Sweep& c);
+    CommandResult run_command(const op::Pause& c);
+    CommandResult run_command(const op::Capture& c);
+    CommandResult run_command(const op::Init& c);
+    CommandResult run_command(const op::Raw& c);
+    void run_homing();
     void on_broker(bool connected, const std::string& reason);
     void record_error(const std::string& message);
     StatusReport status() const;
@@ -86,6 +97,7 @@ class Daemon {
     int control_code_ = 0;
     std::optional<double> target_heading_;
     bool paused_for_homing_ = false;
+    bool operator_paused_ = false;  ///< `pause` until the next point/sweep/ControlCode change
     bool serial_open_ = false;
     std::string serial_device_;
     Counters counters_;
