@@ -3,6 +3,7 @@
 
 BUILD_DIR   ?= build
 FUZZ_DIR    ?= build-fuzz
+ASAN_DIR    ?= build-asan
 BUILD_TYPE  ?= RelWithDebInfo
 JOBS        ?= $(shell nproc)
 FG_WERROR   ?= OFF
@@ -11,7 +12,7 @@ FUZZ_SECONDS ?= 30
 CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DFG_WERROR=$(FG_WERROR) \
               -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
 
-.PHONY: all deps build test unit fuzz demo bench format format-check clean
+.PHONY: all deps build test sanitize fuzz demo bench format format-check clean
 
 all: build
 
@@ -30,9 +31,17 @@ test: build format-check
 	cd $(BUILD_DIR) && ctest --output-on-failure --timeout 600
 	$(MAKE) fuzz
 
+# The test suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize: deps
+	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFG_SANITIZE=ON -DFG_WERROR=$(FG_WERROR)
+	cmake --build $(ASAN_DIR) -j $(JOBS)
+	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	    ctest --output-on-failure --timeout 900
+
 fuzz: deps
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFG_FUZZ_ONLY=ON
+	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFG_FUZZ_ONLY=ON \
+	      -DFG_WERROR=$(FG_WERROR)
 	cmake --build $(FUZZ_DIR) -j $(JOBS)
 	sh scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
@@ -49,4 +58,4 @@ format-check: deps
 	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(FUZZ_DIR) $(ASAN_DIR)
