@@ -55,6 +55,38 @@ Process Process::spawn(const std::vector<std::string>& argv,
     return Process(pid);
 }
 
+Process Process::spawn_with_stdio(const std::vector<std::string>& argv, const Stdio& stdio,
+                                  const std::filesystem::path& log_file) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    if (!log_file.empty()) {
+        const std::string log = log_file.string();
+        posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                         0644);
+    }
+    if (stdio.in >= 0) {
+        posix_spawn_file_actions_adddup2(&actions, stdio.in, 0);
+    } else {
+        posix_spawn_file_actions_addclose(&actions, 0);
+    }
+    if (stdio.out >= 0) {
+        posix_spawn_file_actions_adddup2(&actions, stdio.out, 1);
+    } else {
+        posix_spawn_file_actions_adddup2(&actions, 2, 1);
+    }
+    std::vector<char*> args;
+    for (const auto& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+        throw std::runtime_error("spawn " + argv[0] + ": " + std::strerror(rc));
+    }
+    return Process(pid);
+}
+
 Process::Process(Process&& other) noexcept : pid_(other.pid_), status_(other.status_) {
     other.pid_ = -1;
 }

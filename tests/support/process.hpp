@@ -21,6 +21,19 @@ class Process {
     static Process spawn(const std::vector<std::string>& argv,
                          const std::filesystem::path& log_file = {});
 
+    /// Where a child's stdin and stdout go (spawn_with_stdio): a descriptor of the
+    /// parent's (a pty's slave, a pipe's end, a file), duplicated onto 0 or 1, or
+    /// kClosed: stdin closed, stdout to the log like stderr.
+    struct Stdio {
+        static constexpr int kClosed = -1;
+        int in = kClosed;
+        int out = kClosed;
+    };
+    /// Like spawn(), with stdin and stdout as `stdio` says; stderr goes to `log_file`
+    /// (or is inherited when empty). The parent's descriptors stay open in the parent.
+    static Process spawn_with_stdio(const std::vector<std::string>& argv, const Stdio& stdio,
+                                    const std::filesystem::path& log_file = {});
+
     Process() = default;
     Process(Process&& other) noexcept;
     Process& operator=(Process&& other) noexcept;

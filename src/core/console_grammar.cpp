@@ -1,0 +1,244 @@
+#include "core/console_grammar.hpp"
+
+#include <algorithm>
+#include <boost/spirit/home/x3.hpp>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace fg {
+
+namespace {
+
+namespace x3 = boost::spirit::x3;
+
+enum class Word { Status, Point, Sweep, Pause, Capture, Init, Raw, Help, Quit };
+
+// The keywords, lower case; matched under x3::no_case.
+struct WordTable : x3::symbols<Word> {
+    WordTable() {
+        add("status", Word::Status)("point", Word::Point)("sweep", Word::Sweep)(
+            "pause", Word::Pause)("capture", Word::Capture)("init", Word::Init)("raw", Word::Raw)(
+            "help", Word::Help)("quit", Word::Quit);
+    }
+};
+
+const WordTable& word_table() {
+    static const WordTable table;
+    return table;
+}
+
+const char* word_name(Word w) {
+    switch (w) {
+        case Word::Status:
+            return "status";
+        case Word::Point:
+            return "point";
+        case Word::Sweep:
+            return "sweep";
+        case Word::Pause:
+            return "pause";
+        case Word::Capture:
+            return "capture";
+        case Word::Init:
+            return "init";
+        case Word::Raw:
+            return "raw";
+        case Word::Help:
+            return "help";
+        case Word::Quit:
+            return "quit";
+    }
+    return "?";
+}
+
+constexpr const char* kAllowed =
+    "allowed: status, point HDG, sweep, pause, capture, init, raw CMD, help, quit";
+constexpr const char* kHeadingHint =
+    "allowed 'point HDG' with HDG a number of degrees in [0, 360), e.g. 'point 200'";
+
+using Iter = const char*;
+
+// Blanks as bytes (not <cctype>), so bytes >= 0x80 are plain data.
+const auto blank = x3::omit[x3::char_(" \t\r\n\v\f")];
+const auto token = x3::omit[+(x3::char_ - blank)];
+
+void skip_blanks(Iter& it, Iter last) {
+    x3::parse(it, last, *blank);
+}
+
+// [it, last) without leading and trailing blanks.
+std::string_view rest_trimmed(Iter it, Iter last) {
+    skip_blanks(it, last);
+    Iter end = last;
+    while (end != it) {
+        Iter probe = end - 1;
+        if (!x3::parse(probe, end, blank)) break;
+        --end;
+    }
+    return {it, static_cast<std::size_t>(end - it)};
+}
+
+ConsoleError error(std::string message) {
+    return ConsoleError{std::move(message)};
+}
+
+ConsoleParse parse_point(Iter it, Iter last) {
+    const std::string_view arg = rest_trimmed(it, last);
+    if (arg.empty()) return error("'point' needs a heading: " + std::string(kHeadingHint));
+    double heading = 0.0;
+    Iter p = it;
+    skip_blanks(p, last);
+    const bool whole = x3::parse(p, last, x3::double_ >> *blank >> x3::eoi, heading);
+    if (!whole || !std::isfinite(heading)) {
+        return error("'point': " + console_quote(arg) + " is not a heading: " + kHeadingHint);
+    }
+    return ConsoleCommand{OperatorCommand{op::Point{heading}}};
+}
+
+ConsoleParse parse_raw(Iter it, Iter last) {
+    const std::string_view arg = rest_trimmed(it, last);
+    if (arg.empty()) {
+        return error(
+            "'raw' needs the line to send to the motor controller: allowed 'raw CMD', "
+            "e.g. 'raw p'");
+    }
+    return ConsoleCommand{OperatorCommand{op::Raw{std::string(arg)}}};
+}
+
+ConsoleParse no_argument(Word w, Iter it, Iter last, ConsoleCommand command) {
+    const std::string_view arg = rest_trimmed(it, last);
+    if (!arg.empty()) {
+        return error(std::string("'") + word_name(w) + "' takes no argument, got " +
+                     console_quote(arg) + ": allowed '" + word_name(w) + "' alone");
+    }
+    return command;
+}
+
+ConsoleParse parse_arguments(Word w, Iter it, Iter last) {
+    switch (w) {
+        case Word::Point:
+            return parse_point(it, last);
+        case Word::Raw:
+            return parse_raw(it, last);
+        case Word::Status:
+            return no_argument(w, it, last, console::Status{});
+        case Word::Sweep:
+            return no_argument(w, it, last, OperatorCommand{op::Sweep{}});
+        case Word::Pause:
+            return no_argument(w, it, last, OperatorCommand{op::Pause{}});
+        case Word::Capture:
+            return no_argument(w, it, last, OperatorCommand{op::Capture{}});
+        case Word::Init:
+            return no_argument(w, it, last, OperatorCommand{op::Init{}});
+        case Word::Help:
+            return no_argument(w, it, last, console::Help{});
+        case Word::Quit:
+            return no_argument(w, it, last, console::Quit{});
+    }
+    return error(kAllowed);
+}
+
+std::string fixed(double v, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+void telemetry_lines(std::ostringstream& out, const std::optional<MotorTelemetry>& t) {
+    if (!t) {
+        out << "telemetry: none yet\n";
+        return;
+    }
+    out << "heading " << fixed(t->hdg, 2) << " deg, is_moving " << t->is_moving
+        << ", control_status " << t->control_status << ", Xenc " << t->Xenc << ", Xerr " << t->Xerr
+        << "\n";
+    out << "stall " << t->sgt_stat << " (sgt_val " << t->sgt_val << "), deviation "
+        << t->deviation_warn << ", temp " << fixed(t->temp, 1) << " C, humidity "
+        << fixed(t->humid, 1) << " %, fan_pwm " << t->fan_pwm << "\n";
+}
+
+template <typename Map, typename Show>
+void map_line(std::ostringstream& out, const Map& m, Show show) {
+    if (m.empty()) out << " none";
+    bool first = true;
+    for (const auto& [name, value] : m) {
+        out << (first ? " " : ", ") << name << " " << show(value);
+        first = false;
+    }
+}
+
+}  // namespace
+
+ConsoleParse parse_console_line(std::string_view line) {
+    Iter it = line.data();
+    const Iter last = line.data() + line.size();
+    skip_blanks(it, last);
+    if (it == last) return ConsoleCommand{console::Empty{}};
+    Word w{};
+    Iter after = it;
+    if (!x3::parse(after, last, x3::no_case[word_table()] >> &(blank | x3::eoi), w)) {
+        Iter end = it;
+        x3::parse(end, last, token);
+        const std::string_view word(it, static_cast<std::size_t>(end - it));
+        return error("unknown command " + console_quote(word) + ": " + kAllowed);
+    }
+    return parse_arguments(w, after, last);
+}
+
+const std::string& console_help() {
+    static const std::string text =
+        "commands (case does not matter):\n"
+        "  status      summary of the tower's Status\n"
+        "  point HDG   point at heading HDG degrees [0, 360) and capture there\n"
+        "  sweep       back to the automatic sweep\n"
+        "  pause       stop capturing; the gimbal stays where it is\n"
+        "  capture     one capture cycle now, whatever the mode\n"
+        "  init        run the endstop-finding (homing) sequence\n"
+        "  raw CMD     send the line CMD to the motor controller (logged)\n"
+        "  help        this list\n"
+        "  quit        shut down as on SIGTERM\n";
+    return text;
+}
+
+std::string console_status_text(const StatusReport& s) {
+    std::ostringstream out;
+    out << "tower " << s.tower << " (firegimbal " << s.version << "), up " << fixed(s.uptime_s, 0)
+        << " s\n";
+    out << "mode " << s.mode;
+    if (s.target_heading) out << ", target " << fixed(*s.target_heading, 2) << " deg";
+    out << "\n";
+    telemetry_lines(out, s.telemetry);
+    out << "serial " << (s.serial_open ? "open" : "closed") << "; cameras:";
+    map_line(out, s.cameras_online, [](bool on) { return on ? "online" : "offline"; });
+    out << "\nqueues:";
+    map_line(out, s.queue_depths, [](std::size_t d) { return std::to_string(d); });
+    out << "; outbox " << s.outbox_depth << "\n";
+    const Counters& c = s.counters;
+    out << "telemetry lines " << c.telemetry_lines << " (rejected " << c.telemetry_rejected
+        << "); cycles " << c.cycles_completed << " (aborted " << c.cycles_aborted << ")\n";
+    out << "frames saved " << c.frames_saved << ", dropped " << c.frames_dropped << ", failed "
+        << c.frames_failed << "; events published " << c.events_published << ", dropped "
+        << c.events_dropped << "; serial reopens " << c.serial_reopens << "\n";
+    out << "last error: " << (s.last_error.empty() ? "none" : s.last_error) << "\n";
+    return out.str();
+}
+
+std::string console_quote(std::string_view text, std::size_t max) {
+    std::string out = "'";
+    const std::size_t n = std::min(text.size(), max);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        if (b >= 0x20 && b < 0x7f) {
+            out += static_cast<char>(b);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", b);
+            out += buf;
+        }
+    }
+    if (text.size() > max) out += "...";
+    return out + "'";
+}
+
+}  // namespace fg
