@@ -175,13 +175,16 @@ TEST_F(DaemonE2E, CapturesEveryCameraAndFollowsOperatorControl) {
     // SIGTERM: exit 0 and the retained Availability says offline.
     daemon.signal(SIGTERM);
     EXPECT_EQ(daemon.wait_exit(20s), 0) << read_file(log_path());
-    // Every file on disk was announced, and nothing else is in the folders.
+    // Every file in the camera folders was announced, and nothing else is in them
+    // (hidden folders such as the outbox's are the daemon's own).
     std::set<std::string> announced;
     for (const auto& e : events())
         announced.insert(e.at("file").get<std::string>());
     std::set<std::string> on_disk;
-    for (const auto& f : fs::recursive_directory_iterator(storage())) {
-        if (f.is_regular_file()) on_disk.insert(fs::relative(f.path(), storage()).string());
+    for (const auto& cam : kCameras) {
+        for (const auto& f : fs::directory_iterator(storage() / cam)) {
+            on_disk.insert(fs::relative(f.path(), storage()).string());
+        }
     }
     EXPECT_EQ(on_disk, announced);
 
