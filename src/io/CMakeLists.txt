@@ -3,4 +3,4 @@ file(GLOB_RECURSE FG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(fg_io STATIC ${FG_IO_SOURCES})
 target_include_directories(fg_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_io PUBLIC fg_core fg_sim Boost::headers PahoMqttCpp::paho-mqttpp3
-                      PkgConfig::JXL Threads::Threads)
+                      PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads)

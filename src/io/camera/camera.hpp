@@ -9,11 +9,12 @@
 #include <string>
 
 #include "core/frame.hpp"
+#include "core/messages.hpp"
 
 namespace fg {
 
 class Camera {
-public:
+  public:
     struct Handlers {
         std::function<void(Frame frame)> on_frame;
         /// online == false carries the reason; called on every change.
@@ -29,6 +30,8 @@ public:
     virtual bool online() const = 0;
     /// Stop delivering; no handler runs after stop() returns.
     virtual void stop() = 0;
+    /// Counters for Status (thread-safe; any thread). Backends without any report zeros.
+    virtual CameraCounters counters() const { return {}; }
 };
 
 }  // namespace fg
