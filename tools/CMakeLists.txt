@@ -1,2 +1,7 @@
-add_executable(firegimbalctl firegimbalctl.cpp)
+# firegimbalctl: the operator CLI (docs/firegimbalctl.md), one file per subcommand group.
+file(GLOB FG_CTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ctl_*.cpp)
+add_executable(firegimbalctl ${FG_CTL_SOURCES})
 target_link_libraries(firegimbalctl PRIVATE fg_core PahoMqttCpp::paho-mqttpp3 Boost::program_options)
+# Regenerates assets/test_smoke.jxl (scripts/make-test-smoke.sh, docs/demo-and-display.md).
+add_executable(make_test_smoke make_test_smoke.cpp)
+target_link_libraries(make_test_smoke PRIVATE fg_io fg_sim)

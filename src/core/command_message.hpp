@@ -1,0 +1,71 @@
+#pragma once
+// The JSON `Command` topic and its `CommandAck` (DESIGN.md 2.5, docs/mqtt-api.md).
+//
+//   Command in   {"cmd":"point","heading":123.4,"id":"a1"}   point at a heading
+//                {"cmd":"sweep"}  {"cmd":"pause"}  {"cmd":"capture"}  {"cmd":"init"}
+//   CommandAck   {"id":"a1","ok":true}
+//                {"id":"a1","ok":false,"error":"..."}
+//
+// `id` is optional (null is the same as absent): a string of 1 to
+// kMaxCommandIdBytes bytes or an integer, echoed unchanged in the ack (null
+// when absent or itself invalid).
+//
+// Strict: a payload is refused, with a message naming what was wrong and what
+// is allowed, when it is over kMaxCommandPayload bytes, empty, not valid UTF-8
+// or holds a NUL byte,
+// not JSON (NaN and Infinity are not JSON), not an object, has a duplicate
+// field, a field that its cmd does not take (typos must not be ignored), no
+// `cmd`, an unknown `cmd`, or a field of the wrong type. The heading's range
+// is checked where every command source meets: Daemon::execute.
+// Pure: no I/O; the app publishes the ack.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "core/operator_command.hpp"
+
+namespace fg {
+
+inline constexpr std::size_t kMaxCommandPayload = 4096;
+inline constexpr std::size_t kMaxCommandIdBytes = 128;
+
+/// A Command's `id`: absent (null in the ack), an integer or a string.
+using CommandId = std::variant<std::monostate, std::int64_t, std::string>;
+
+struct CommandMessage {
+    CommandId id;
+    OperatorCommand command;
+};
+
+struct CommandRejection {
+    CommandId id;  ///< when the payload got far enough to have a valid one
+    std::string error;
+};
+
+/// Command payload -> the operator command and its id, or why not.
+std::variant<CommandMessage, CommandRejection> parse_command(std::string_view payload);
+
+/// CommandAck payload for `result` (ok, or ok:false with result.error).
+std::string ack_json(const CommandId& id, const CommandResult& result);
+
+/// The Command payload for `command` (firegimbalctl's side). op::Raw has no
+/// MQTT form: std::invalid_argument.
+std::string command_json(const OperatorCommand& command, const CommandId& id);
+
+struct CommandAck {
+    CommandId id;
+    bool ok = false;
+    std::string error;
+};
+
+/// A CommandAck payload -> its fields; nullopt when it is not one.
+std::optional<CommandAck> parse_ack(std::string_view payload);
+
+/// The id as text for messages: "null", 42, "\"abc\"".
+std::string describe_id(const CommandId& id);
+
+}  // namespace fg

@@ -1,0 +1,64 @@
+#pragma once
+// firegimbalctl's MQTT client: connect (TLS, login), subscribe, publish, and
+// wait for a message that satisfies a predicate, with a deadline.
+//
+// Threads: Paho's callbacks (message arrived, connection lost) run on a Paho
+// thread and only append to a queue under the mutex and notify; the main
+// thread waits on the condition variable, so nothing polls. interrupt() may be
+// called from any thread (the signal thread).
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "ctl_options.hpp"
+
+namespace mqtt {
+class async_client;
+}
+
+namespace fg::ctl {
+
+struct Message {
+    std::string topic;
+    std::string payload;
+};
+
+class Client {
+  public:
+    /// Connects; throws CtlError(kExUnavailable) naming the broker(s) and the reason.
+    Client(const Connection& connection, std::chrono::milliseconds timeout);
+    ~Client();
+    Client(const Client&) = delete;
+    Client& operator=(const Client&) = delete;
+
+    void subscribe(const std::string& topic);
+    void publish(const std::string& topic, const std::string& payload);
+
+    /// The next message (in arrival order, each handed out once) for which
+    /// `pred` holds; messages that fail it are dropped. nullopt on timeout.
+    /// Throws CtlError: kExUnavailable when the connection is lost,
+    /// kExInterrupted after interrupt().
+    std::optional<Message> next(const std::function<bool(const Message&)>& pred,
+                                std::optional<std::chrono::milliseconds> timeout);
+    /// Wakes next() (SIGINT/SIGTERM): it throws CtlError(kExInterrupted).
+    void interrupt();
+    void disconnect();
+
+  private:
+    std::string uris_;  // for messages
+    std::chrono::milliseconds timeout_;
+    std::unique_ptr<mqtt::async_client> client_;
+    std::mutex mutex_;
+    std::condition_variable arrived_;
+    std::deque<Message> queue_;
+    std::optional<std::string> lost_;
+    bool interrupted_ = false;
+};
+
+}  // namespace fg::ctl

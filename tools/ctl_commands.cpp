@@ -1,0 +1,76 @@
+#include "ctl_commands.hpp"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "core/command_message.hpp"
+#include "core/messages.hpp"
+
+namespace fg::ctl {
+namespace {
+
+// Unique enough across operators and runs: host, pid, time, a random part.
+std::string fresh_id() {
+    char host[64] = {};
+    ::gethostname(host, sizeof host - 1);
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count();
+    std::random_device rd;
+    return "ctl-" + std::string(host) + "-" + std::to_string(::getpid()) + "-" +
+           std::to_string(ms) + "-" + std::to_string(rd() % 100000);
+}
+
+OperatorCommand to_command(const Options& o) {
+    if (o.command == "point") return op::Point{parse_heading_arg(o.args.at(0))};
+    if (o.command == "sweep") return op::Sweep{};
+    if (o.command == "pause") return op::Pause{};
+    if (o.command == "capture") return op::Capture{};
+    return op::Init{};
+}
+
+}  // namespace
+
+double parse_heading_arg(const std::string& text) {
+    double v = 0.0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, v, std::chars_format::fixed);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
+        throw CtlError(kExUsage, "point: '" + text +
+                                     "' is not a number of degrees; allowed a decimal in "
+                                     "[0, 360), e.g. point 123.4");
+    }
+    return v;
+}
+
+int run_command(const Options& o, Client& client) {
+    const OperatorCommand command = to_command(o);
+    const CommandId id{fresh_id()};
+    // Subscribe first: the ack can come back before publish() returns.
+    client.subscribe(topic_for(o.tower, "CommandAck"));
+    client.publish(topic_for(o.tower, "Command"), command_json(command, id));
+    std::optional<CommandAck> ack;
+    const auto matching = [&](const Message& m) {
+        ack = parse_ack(m.payload);
+        return ack && ack->id == id;
+    };
+    const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
+    if (!client.next(matching, timeout)) {
+        std::ostringstream why;
+        why << "no CommandAck from tower " << o.tower << " within " << o.timeout_s
+            << " s (is firegimbal running and connected to this broker?)";
+        throw CtlError(kExTimeout, why.str());
+    }
+    if (!ack->ok)
+        throw CtlError(kExRefused, o.command + " refused by tower " + o.tower + ": " + ack->error);
+    std::cout << o.command << ": ok" << std::endl;
+    return kExOk;
+}
+
+}  // namespace fg::ctl

@@ -1,0 +1,159 @@
+#include "ctl_options.hpp"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/config.hpp"
+#include "core/config_parser.hpp"
+
+namespace fg::ctl {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr const char* kUsage =
+    "firegimbalctl: operate a firegimbal tower over MQTT (docs/firegimbalctl.md)\n\n"
+    "  firegimbalctl [options] point HDG   point at HDG degrees, [0, 360)\n"
+    "  firegimbalctl [options] sweep       resume the automatic sweep\n"
+    "  firegimbalctl [options] pause       stop capturing until point/sweep\n"
+    "  firegimbalctl [options] capture     one capture cycle now\n"
+    "  firegimbalctl [options] init        find the endstops (homing)\n"
+    "  firegimbalctl [options] status [--watch] [--json]\n"
+    "  firegimbalctl [options] events [--json]\n\n"
+    "Commands wait for the tower's CommandAck. Exit: 0 ok, 1 refused by the tower,\n"
+    "64 usage, 69 broker unreachable, 75 no answer in time, 78 bad config file.\n\nOptions";
+
+std::string read_password(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw CtlError(kExConfig, "password file '" + path + "' cannot be read");
+    std::string line;
+    std::getline(in, line);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line;
+}
+
+// The daemon's config file supplies the tower and the whole [mqtt] connection.
+void apply_config_file(const std::string& path, Options& o, std::string& password_file) {
+    std::ifstream in(path);
+    if (!in) throw CtlError(kExConfig, "config file '" + path + "' cannot be read");
+    std::stringstream text;
+    text << in.rdbuf();
+    Config c;
+    try {
+        c = parse_config(text.str(), path, {});
+    } catch (const ConfigError& e) {
+        throw CtlError(kExConfig, e.what());
+    }
+    o.tower = c.tower.name;
+    o.connection.uris = c.mqtt.uris;
+    o.connection.username = c.mqtt.username;
+    o.connection.ca_file = c.mqtt.ca_file;
+    o.connection.cert_file = c.mqtt.cert_file;
+    o.connection.key_file = c.mqtt.key_file;
+    o.connection.verify_hostname = c.mqtt.verify_hostname;
+    o.connection.mqtt_version = c.mqtt.version;
+    password_file = c.mqtt.password_file;
+}
+
+struct Flags {
+    po::options_description visible{kUsage};
+    po::options_description all;
+    po::positional_options_description positional;
+};
+
+void describe(Flags& f, Options& o) {
+    f.visible.add_options()("config,c", po::value<std::string>(),
+                            "the daemon's config.ini: tower and [mqtt] settings")(
+        "broker,b", po::value<std::vector<std::string>>(),
+        "broker URI, tcp://host:port or ssl://host:port (repeat for failover)")(
+        "tower,t", po::value<std::string>(), "tower name (topic segment), default T01")(
+        "username,u", po::value<std::string>(), "MQTT user name")(
+        "password-file", po::value<std::string>(), "file whose first line is the password")(
+        "ca-file", po::value<std::string>(), "PEM CA certificates for ssl:// brokers")(
+        "cert-file", po::value<std::string>(), "PEM client certificate (TLS)")(
+        "key-file", po::value<std::string>(), "PEM client key (TLS)")(
+        "no-verify-hostname", "do not check the broker's certificate names its host")(
+        "mqtt-version", po::value<std::string>(), "3.1.1 (default) or 5")(
+        "timeout", po::value(&o.timeout_s), "seconds to wait for an answer, default 10")(
+        "json", po::bool_switch(&o.json), "status/events: print the JSON, one line each")(
+        "watch,w", po::bool_switch(&o.watch), "status: print every update")(
+        "count,n", po::value<long>(), "status --watch / events: exit after N messages")(
+        "help,h", "print this help");
+    po::options_description hidden;
+    hidden.add_options()("command", po::value(&o.command))("args", po::value(&o.args));
+    f.all.add(f.visible).add(hidden);
+    f.positional.add("command", 1).add("args", -1);
+}
+
+void apply_flags(const po::variables_map& vm, Options& o, std::string& password_file) {
+    auto& c = o.connection;
+    if (vm.count("broker")) c.uris = vm["broker"].as<std::vector<std::string>>();
+    if (vm.count("tower")) o.tower = vm["tower"].as<std::string>();
+    if (vm.count("username")) c.username = vm["username"].as<std::string>();
+    if (vm.count("password-file")) password_file = vm["password-file"].as<std::string>();
+    if (vm.count("ca-file")) c.ca_file = vm["ca-file"].as<std::string>();
+    if (vm.count("cert-file")) c.cert_file = vm["cert-file"].as<std::string>();
+    if (vm.count("key-file")) c.key_file = vm["key-file"].as<std::string>();
+    if (vm.count("no-verify-hostname")) c.verify_hostname = false;
+    if (vm.count("mqtt-version")) {
+        const std::string v = vm["mqtt-version"].as<std::string>();
+        if (v != "3.1.1" && v != "5") {
+            throw CtlError(kExUsage, "--mqtt-version '" + v + "': allowed 3.1.1 or 5");
+        }
+        c.mqtt_version = v == "5" ? 5 : 4;
+    }
+    if (vm.count("count")) o.count = vm["count"].as<long>();
+}
+
+void check(const Options& o) {
+    static const std::vector<std::string> kCommands = {"point", "sweep",  "pause", "capture",
+                                                       "init",  "status", "events"};
+    if (o.command.empty()) throw CtlError(kExUsage, "no command given (try --help)");
+    if (std::find(kCommands.begin(), kCommands.end(), o.command) == kCommands.end()) {
+        throw CtlError(kExUsage, "unknown command '" + o.command +
+                                     "': allowed point HDG, sweep, pause, capture, init, "
+                                     "status, events");
+    }
+    const std::size_t want = o.command == "point" ? 1 : 0;
+    if (o.args.size() != want) {
+        throw CtlError(kExUsage, o.command == "point"
+                                     ? "point takes one heading in degrees, e.g. point 123.4"
+                                     : o.command + " takes no argument");
+    }
+    if (!(o.timeout_s > 0.0 && o.timeout_s <= 86400.0)) {
+        throw CtlError(kExUsage, "--timeout: allowed seconds in (0, 86400]");
+    }
+    if (o.count && *o.count < 1) throw CtlError(kExUsage, "--count: allowed an integer >= 1");
+    if (o.tower.empty()) throw CtlError(kExUsage, "--tower: must not be empty");
+}
+
+}  // namespace
+
+std::optional<Options> parse_options(int argc, char** argv) {
+    Options o;
+    Flags f;
+    describe(f, o);
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(argc, argv).options(f.all).positional(f.positional).run(),
+                  vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw CtlError(kExUsage, std::string(e.what()) + " (try --help)");
+    }
+    if (vm.count("help")) {
+        std::cout << f.visible << "\n";
+        return std::nullopt;
+    }
+    std::string password_file;
+    if (vm.count("config")) apply_config_file(vm["config"].as<std::string>(), o, password_file);
+    apply_flags(vm, o, password_file);
+    check(o);
+    if (!password_file.empty()) o.connection.password = read_password(password_file);
+    return o;
+}
+
+}  // namespace fg::ctl
