@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <fstream>
+#include <stdexcept>
 #include <utility>
 
 namespace fg {
@@ -10,16 +11,24 @@ namespace fg {
 namespace {
 
 constexpr std::size_t kMaxInFlight = 1000;
-const std::vector<std::string> kControlLeaves = {"ControlCode", "TargetHDG"};
+const std::vector<std::string> kControlLeaves = {"ControlCode", "TargetHDG", "Command"};
 
-std::string read_password(const std::string& path) {
-    if (path.empty()) return {};
+UnixMs unix_now() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+// Checked once at start-up (a typo fails fast); the link re-reads it on every
+// connect attempt so a corrected or rotated password needs no restart.
+void check_password_file(const std::string& path) {
+    if (path.empty()) return;
     std::ifstream in(path);
     if (!in) throw ConfigError("[mqtt] password_file = '" + path + "': cannot be read");
-    std::string line;
-    std::getline(in, line);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return line;
+}
+
+std::chrono::milliseconds ms(double s) {
+    return std::chrono::milliseconds(static_cast<long>(s * 1000.0));
 }
 
 MqttSettings link_settings(const Config& c) {
@@ -27,14 +36,33 @@ MqttSettings link_settings(const Config& c) {
     s.uris = c.mqtt.uris;
     s.client_id = c.mqtt.client_id.empty() ? "firegimbal-" + c.tower.name : c.mqtt.client_id;
     s.username = c.mqtt.username;
-    s.password = read_password(c.mqtt.password_file);
+    check_password_file(c.mqtt.password_file);
+    s.password_file = c.mqtt.password_file;
     s.ca_file = c.mqtt.ca_file;
+    s.cert_file = c.mqtt.cert_file;
+    s.key_file = c.mqtt.key_file;
+    s.verify_hostname = c.mqtt.verify_hostname;
+    s.mqtt_version = c.mqtt.version;
+    s.clean_session = false;  // persistent: the broker keeps our subscriptions while we are away
     s.keepalive_s = c.mqtt.keepalive_s;
-    s.reconnect_max = std::chrono::milliseconds(static_cast<long>(c.mqtt.reconnect_max_s * 1000));
+    s.reconnect_min = ms(c.mqtt.reconnect_min_s);
+    s.reconnect_max = ms(c.mqtt.reconnect_max_s);
     s.availability_topic = topic_for(c.tower.name, "Availability");
     for (const auto& leaf : kControlLeaves)
         s.subscriptions.push_back(topic_for(c.tower.name, leaf));
     return s;
+}
+
+std::string outbox_dir(const Config& c) {
+    return c.mqtt.outbox_dir.empty() ? c.storage.root + "/.outbox" : c.mqtt.outbox_dir;
+}
+
+std::unique_ptr<OutboxStore> open_store(const Config& c) {
+    try {
+        return std::make_unique<OutboxStore>(outbox_dir(c));
+    } catch (const std::runtime_error& e) {
+        throw ConfigError(std::string("[mqtt] outbox_dir: ") + e.what());
+    }
 }
 
 }  // namespace
@@ -43,14 +71,13 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
     : io_(io),
       tower_(config.tower.name),
       hooks_(std::move(hooks)),
-      outbox_(static_cast<std::size_t>(config.mqtt.outbox_max), kMaxInFlight),
+      outbox_(static_cast<std::size_t>(config.mqtt.outbox_max), kMaxInFlight,
+              static_cast<std::size_t>(config.mqtt.outbox_max_bytes)),
+      store_(open_store(config)),
       flush_timer_(io),
       retry_timer_(io) {
     MqttLink::Handlers h;
-    h.on_connected = [this] {
-        hooks_.on_connection(true, "");
-        pump();
-    };
+    h.on_connected = [this] { on_connected(); };
     h.on_disconnected = [this](const std::string& reason) { on_disconnected(reason); };
     h.on_message = [this](const std::string& topic, const std::string& payload, bool retained) {
         const std::string prefix = topic_for(tower_, "");
@@ -59,10 +86,38 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
     };
     h.on_delivered = [this](std::uint64_t id) { on_delivered(id); };
     h.on_failed = [this](std::uint64_t id, const std::string& reason) { on_failed(id, reason); };
-    link_ = make_paho_link(io, link_settings(config), std::move(h));
+    h.on_connect_failed = [this](const std::string& uri, const std::string& reason) {
+        on_connect_failed(uri, reason);
+    };
+    try {
+        link_ = make_paho_link(io, link_settings(config), std::move(h));
+    } catch (const std::invalid_argument& e) {
+        throw ConfigError(e.what());
+    }
+    state_.uri = config.mqtt.uris.empty() ? "" : config.mqtt.uris.front();
+    state_.disconnected_since = unix_now();
+    restore_from_journal();
 }
 
 BrokerSession::~BrokerSession() = default;
+
+// CamEvents that were not acknowledged before the daemon stopped (or died)
+// go out first, in their original order.
+void BrokerSession::restore_from_journal() {
+    const OutboxStore::Recovered& r = store_->recovered();
+    for (const auto& m : r.messages)
+        outbox_.restore(m);
+    outbox_.set_next_seq(r.next_seq);
+    forget_evicted();
+    if (!r.messages.empty()) {
+        spdlog::info("mqtt: {} undelivered CamEvent(s) recovered from {}", outbox_.size(),
+                     store_->path().string());
+    }
+    if (r.torn_bytes > 0) {
+        spdlog::warn("mqtt: ignored a torn last record ({} bytes) in {}", r.torn_bytes,
+                     store_->path().string());
+    }
+}
 
 void BrokerSession::start() {
     link_->start();
@@ -72,9 +127,28 @@ bool BrokerSession::connected() const {
     return link_->connected();
 }
 
-void BrokerSession::publish_event(const CamEvent& event) {
-    outbox_.push(topic_for(tower_, "CamEvent"), to_json(event));
+void BrokerSession::publish_event(CamEvent event) {
+    event.seq = outbox_.next_seq();
+    event.id = tower_ + "/" + event.file;
+    const std::string topic = topic_for(tower_, "CamEvent");
+    std::string payload = to_json(event);
+    const std::uint64_t seq = outbox_.push(topic, payload);
+    // Durable before it is published: a crash from here on cannot lose it.
+    journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}));
+    forget_evicted();
     pump();
+}
+
+void BrokerSession::forget_evicted() {
+    for (const auto seq : outbox_.take_evicted())
+        journal_result(store_->remove(seq));
+    if (store_->wants_compaction())
+        journal_result(store_->compact(outbox_.snapshot(), outbox_.next_seq()));
+}
+
+void BrokerSession::journal_result(const std::string& error) {
+    if (error.empty()) return;
+    if (hooks_.on_error) hooks_.on_error("mqtt outbox: " + error);
 }
 
 void BrokerSession::publish_status(const std::string& json) {
@@ -97,10 +171,23 @@ void BrokerSession::pump() {
     }
 }
 
+void BrokerSession::on_connected() {
+    state_.connected = true;
+    state_.uri = link_->current_uri();
+    state_.disconnected_since.reset();
+    if (ever_connected_) ++state_.reconnects;
+    ever_connected_ = true;
+    hooks_.on_connection(true, "");
+    pump();
+}
+
 void BrokerSession::on_delivered(std::uint64_t id) {
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;  // a Status publish, or stale
-    outbox_.acknowledge(it->second);
+    if (outbox_.acknowledge(it->second)) {
+        journal_result(store_->remove(it->second));
+        forget_evicted();
+    }
     seq_by_publish_id_.erase(it);
     ++events_published_;
     pump();
@@ -125,7 +212,21 @@ void BrokerSession::on_failed(std::uint64_t id, const std::string& reason) {
 void BrokerSession::on_disconnected(const std::string& reason) {
     outbox_.connection_lost();
     seq_by_publish_id_.clear();
+    state_.connected = false;
+    state_.disconnected_since = unix_now();
+    state_.last_error = reason;
+    state_.last_error_at = state_.disconnected_since;
     hooks_.on_connection(false, reason);
+}
+
+// Every failed attempt is recorded, so a refused login shows in Status (and
+// in the next Status after the connection succeeds) each time it recurs.
+void BrokerSession::on_connect_failed(const std::string& uri, const std::string& reason) {
+    ++state_.failed_connects;
+    state_.uri = uri;
+    state_.last_error = "cannot connect to " + uri + ": " + reason;
+    state_.last_error_at = unix_now();
+    hooks_.on_connection(false, state_.last_error);
 }
 
 void BrokerSession::flush_then(std::chrono::milliseconds max_wait, std::function<void()> done) {
@@ -133,7 +234,8 @@ void BrokerSession::flush_then(std::chrono::milliseconds max_wait, std::function
     flush_timer_.expires_after(max_wait);
     flush_timer_.async_wait([this](const boost::system::error_code& ec) {
         if (ec || !flushed_) return;
-        spdlog::warn("mqtt: {} CamEvent(s) not acknowledged before exit", outbox_.size());
+        spdlog::warn("mqtt: {} CamEvent(s) not acknowledged before exit; kept in {}",
+                     outbox_.size(), store_->path().string());
         std::exchange(flushed_, nullptr)();
     });
     check_flushed();
@@ -143,7 +245,8 @@ void BrokerSession::check_flushed() {
     if (!flushed_) return;
     if (outbox_.size() != 0 && link_->connected()) return;
     if (outbox_.size() != 0) {
-        spdlog::warn("mqtt: broker unreachable, {} CamEvent(s) not delivered", outbox_.size());
+        spdlog::warn("mqtt: broker unreachable, {} CamEvent(s) kept in {} for the next start",
+                     outbox_.size(), store_->path().string());
     }
     flush_timer_.cancel();
     std::exchange(flushed_, nullptr)();

@@ -1,6 +1,12 @@
 #pragma once
-// The daemon's side of MQTT: the MqttLink, the Outbox that holds CamEvents
-// until the broker acknowledges them, and retained Status publishing.
+// The daemon's side of MQTT: the MqttLink, the durable Outbox that holds
+// CamEvents until the broker acknowledges them, retained Status publishing,
+// and the broker connection state that Status reports.
+//
+// Delivery: a CamEvent gets its per-tower `seq` and its `id`, is appended to
+// the journal (fsync) and only then handed to the link; it leaves the
+// journal when the broker acknowledges it. At start-up the journal's
+// messages are sent again, oldest first. So: at least once, in order.
 //
 // Threads: every method and hook runs on the io_context's thread (the link
 // posts its Paho callbacks there).
@@ -18,6 +24,7 @@
 #include "core/messages.hpp"
 #include "core/outbox.hpp"
 #include "io/mqtt_link.hpp"
+#include "io/outbox_store.hpp"
 
 namespace fg {
 
@@ -26,15 +33,20 @@ class BrokerSession {
     struct Hooks {
         std::function<void(const std::string& leaf, const std::string& payload, bool retained)>
             on_control;  ///< a message on a subscribed topic, by its leaf ("ControlCode")
+        /// Connected, disconnected, and every failed connect attempt (connected = false).
         std::function<void(bool connected, const std::string& reason)> on_connection;
+        /// The outbox journal could not be written (disk full...); may be empty.
+        std::function<void(const std::string& error)> on_error = nullptr;
     };
 
-    /// Reads [mqtt] password_file (throws ConfigError if unreadable).
+    /// Reads [mqtt] password_file and opens the outbox journal (throws
+    /// ConfigError naming the key when either cannot be used).
     BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks);
     ~BrokerSession();
 
     void start();
-    void publish_event(const CamEvent& event);
+    /// Assigns e.seq and e.id, records the event durably, then publishes it.
+    void publish_event(CamEvent event);
     void publish_status(const std::string& json);
     /// A message that needs no outbox (an ack, a reply): sent now if connected, else dropped.
     void publish_direct(const std::string& leaf, const std::string& payload, int qos, bool retain);
@@ -45,23 +57,33 @@ class BrokerSession {
 
     bool connected() const;
     std::size_t outbox_depth() const { return outbox_.size(); }
+    std::size_t outbox_bytes() const { return outbox_.bytes(); }
     std::uint64_t events_published() const { return events_published_; }
     std::uint64_t events_dropped() const { return outbox_.dropped(); }
+    BrokerState broker_state() const { return state_; }
 
   private:
+    void restore_from_journal();
     void pump();
+    void on_connected();
     void on_delivered(std::uint64_t id);
     void on_failed(std::uint64_t id, const std::string& reason);
     void on_disconnected(const std::string& reason);
+    void on_connect_failed(const std::string& uri, const std::string& reason);
+    void forget_evicted();
+    void journal_result(const std::string& error);
     void check_flushed();
 
     boost::asio::io_context& io_;
     std::string tower_;
     Hooks hooks_;
     Outbox outbox_;
+    std::unique_ptr<OutboxStore> store_;
     std::unique_ptr<MqttLink> link_;
     std::unordered_map<std::uint64_t, std::uint64_t> seq_by_publish_id_;
     std::uint64_t events_published_ = 0;
+    BrokerState state_;
+    bool ever_connected_ = false;
     std::function<void()> flushed_;
     boost::asio::steady_timer flush_timer_;
     boost::asio::steady_timer retry_timer_;

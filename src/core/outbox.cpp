@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace fg {
 
@@ -27,26 +28,66 @@ auto find_seq(Deque& entries, std::uint64_t seq) {
 
 }  // namespace
 
-Outbox::Outbox(std::size_t max_messages, std::size_t max_in_flight)
-    : max_messages_(max_messages), max_in_flight_(max_in_flight) {
+Outbox::Outbox(std::size_t max_messages, std::size_t max_in_flight, std::size_t max_bytes)
+    : max_messages_(max_messages), max_in_flight_(max_in_flight), max_bytes_(max_bytes) {
     if (max_messages == 0) {
         throw std::invalid_argument("Outbox: max_messages must be at least 1, got 0");
     }
     if (max_in_flight == 0) {
         throw std::invalid_argument("Outbox: max_in_flight must be at least 1, got 0");
     }
+    if (max_bytes == 0) {
+        throw std::invalid_argument("Outbox: max_bytes must be at least 1, got 0");
+    }
 }
 
-std::uint64_t Outbox::push(std::string topic, std::string payload) {
-    if (entries_.size() >= max_messages_) {
-        // The oldest goes, even when in flight: a later ack or retry for it is
-        // then unknown and ignored, so it is never sent again.
+// The oldest go, even when in flight: a later ack or retry for one of them is
+// then unknown and ignored, so it is never sent again.
+void Outbox::make_room(std::size_t incoming_bytes) {
+    while (!entries_.empty() &&
+           (entries_.size() >= max_messages_ || bytes_ + incoming_bytes > max_bytes_)) {
+        bytes_ -= entries_.front().msg.payload.size();
+        evicted_.push_back(entries_.front().msg.seq);
         entries_.pop_front();
         ++dropped_;
     }
+}
+
+void Outbox::append(OutboxMessage msg) {
+    make_room(msg.payload.size());
+    bytes_ += msg.payload.size();
+    entries_.push_back(Entry{std::move(msg), false});
+}
+
+std::uint64_t Outbox::push(std::string topic, std::string payload) {
     const std::uint64_t seq = next_seq_++;
-    entries_.push_back(Entry{OutboxMessage{seq, std::move(topic), std::move(payload)}, false});
+    append(OutboxMessage{seq, std::move(topic), std::move(payload)});
     return seq;
+}
+
+void Outbox::restore(OutboxMessage msg) {
+    if (!entries_.empty() && msg.seq <= entries_.back().msg.seq) {
+        throw std::invalid_argument("Outbox::restore: seq " + std::to_string(msg.seq) +
+                                    " not after " + std::to_string(entries_.back().msg.seq));
+    }
+    set_next_seq(msg.seq + 1);
+    append(std::move(msg));
+}
+
+void Outbox::set_next_seq(std::uint64_t seq) {
+    next_seq_ = std::max(next_seq_, seq);
+}
+
+std::vector<std::uint64_t> Outbox::take_evicted() {
+    return std::exchange(evicted_, {});
+}
+
+std::vector<OutboxMessage> Outbox::snapshot() const {
+    std::vector<OutboxMessage> v;
+    v.reserve(entries_.size());
+    for (const auto& e : entries_)
+        v.push_back(e.msg);
+    return v;
 }
 
 std::optional<OutboxMessage> Outbox::take_next() {
@@ -57,11 +98,14 @@ std::optional<OutboxMessage> Outbox::take_next() {
     return it->msg;
 }
 
-void Outbox::acknowledge(std::uint64_t seq) {
+bool Outbox::acknowledge(std::uint64_t seq) {
     // Also honoured for a message back in the queue after connection_lost:
     // the broker has it, so sending it again would only duplicate it.
     auto it = find_seq(entries_, seq);
-    if (it != entries_.end()) entries_.erase(it);
+    if (it == entries_.end()) return false;
+    bytes_ -= it->msg.payload.size();
+    entries_.erase(it);
+    return true;
 }
 
 void Outbox::retry(std::uint64_t seq) {

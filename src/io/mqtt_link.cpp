@@ -47,6 +47,17 @@ void validate(const MqttSettings& s) {
         throw std::invalid_argument("[mqtt] keepalive_s: must be at least 1, got " +
                                     std::to_string(s.keepalive_s));
     }
+    if (s.mqtt_version != 4 && s.mqtt_version != 5) {
+        throw std::invalid_argument("[mqtt] version: must be 3.1.1 or 5, got protocol level " +
+                                    std::to_string(s.mqtt_version));
+    }
+    if (!s.key_file.empty() && s.cert_file.empty()) {
+        throw std::invalid_argument("[mqtt] key_file is set but cert_file is not: give both");
+    }
+    if (s.max_inflight < 1 || s.max_inflight > 65535) {
+        throw std::invalid_argument("MQTT max_inflight: must be in [1, 65535], got " +
+                                    std::to_string(s.max_inflight));
+    }
     if (s.availability_topic.empty()) {
         throw std::invalid_argument(
             "MQTT availability_topic is empty (GGS/FWT/<tower>/Availability)");

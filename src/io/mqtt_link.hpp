@@ -22,8 +22,17 @@ struct MqttSettings {
     std::vector<std::string> uris;  ///< tcp://host:port ...; tried in turn (failover)
     std::string client_id;
     std::string username;
-    std::string password;  ///< already read from password_file
-    std::string ca_file;
+    std::string password;         ///< used when password_file is empty
+    std::string password_file;    ///< re-read on every attempt (rotated credentials work)
+    std::string ca_file;          ///< PEM trust store for ssl://; empty = the system's
+    std::string cert_file;        ///< PEM client certificate (optional)
+    std::string key_file;         ///< PEM client key; empty = inside cert_file
+    bool verify_hostname = true;  ///< the broker certificate must name the URI's host
+    int mqtt_version = 4;         ///< 4 = MQTT 3.1.1, 5 = MQTT 5
+    /// false = persistent session: the broker keeps subscriptions and queued
+    /// QoS 1 messages for this client id while it is away.
+    bool clean_session = false;
+    int max_inflight = 65535;  ///< Paho's window: a backlog drains at line speed
     int keepalive_s = 30;
     std::chrono::milliseconds reconnect_min{500};
     std::chrono::milliseconds reconnect_max{30000};
@@ -44,6 +53,9 @@ class MqttLink {
         std::function<void(std::uint64_t id)> on_delivered;
         /// The publish with this id failed or was lost with the connection.
         std::function<void(std::uint64_t id, const std::string& reason)> on_failed;
+        /// A connect attempt to `uri` failed (refused login, TLS, unreachable): every
+        /// attempt, not only the first of a kind.
+        std::function<void(const std::string& uri, const std::string& reason)> on_connect_failed;
     };
 
     virtual ~MqttLink() = default;
@@ -51,6 +63,8 @@ class MqttLink {
     virtual void start() = 0;
     /// Whether the broker session is up (as last seen by the io thread); any thread.
     virtual bool connected() const = 0;
+    /// The broker URI connected to, or being tried; io thread.
+    virtual std::string current_uri() const { return {}; }
     /// Non-blocking; the outcome arrives as on_delivered / on_failed with the returned id.
     /// Ids increase from 1. While disconnected it fails at once (on_failed is posted,
     /// never called inside publish). Call on the io thread.

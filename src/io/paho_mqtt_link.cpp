@@ -8,15 +8,18 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <cstdint>
+#include <fstream>
+#include <thread>
 #include <unordered_set>
 #include <utility>
+
+#include "io/tls_diagnosis.hpp"
 
 namespace fg {
 
 namespace {
 
 constexpr int kQos1 = 1;
-constexpr int kMaxInFlight = 65535;  // so a backlog drains at line speed
 
 // Paho carries a void* user context per token: we store the link-local id in it.
 void* to_context(std::uint64_t id) {
@@ -39,13 +42,22 @@ std::string connack_text(int rc) {
             return "refused: bad user name or password";
         case 5:
             return "refused: not authorized";
+        case 0x86:  // MQTT 5 reason codes
+            return "refused: bad user name or password";
+        case 0x87:
+            return "refused: not authorized";
+        case 0x85:
+            return "refused: client id rejected";
         default:
             return mqtt::exception::error_str(rc);
     }
 }
 
 std::string token_error(const mqtt::token& tok) {
-    const int rc = tok.get_return_code();
+    int rc = tok.get_return_code();
+    // MQTT 5 refusals come as reason codes >= 0x80; 0xFF means "not MQTT 5".
+    const int reason = tok.get_reason_code();
+    if (reason >= 0x80 && reason < 0xFF) rc = reason;
     const std::string text = connack_text(rc);
     return "Paho error " + std::to_string(rc) + (text.empty() ? "" : " (" + text + ")");
 }
@@ -85,12 +97,19 @@ struct PahoMqttLink::Core : std::enable_shared_from_this<Core> {
           handlers(std::move(h)),
           retry_timer(io_ctx),
           backoff(settings.reconnect_min) {
-        // Persistence nullptr = MQTTCLIENT_PERSISTENCE_NONE; buffered 0 = no offline queue.
-        client = std::make_unique<mqtt::async_client>(settings.uris.front(), settings.client_id, 0,
-                                                      nullptr);
+        // Persistence nullptr = MQTTCLIENT_PERSISTENCE_NONE. Nothing is sent while
+        // disconnected (send_while_disconnected stays off), but Paho also counts
+        // publishes queued for its send thread against max_buffered: make room for
+        // a whole in-flight window, or a backlog fails with "No more messages can
+        // be buffered".
+        const mqtt::create_options create(settings.mqtt_version, settings.max_inflight);
+        client =
+            std::make_unique<mqtt::async_client>(settings.uris.front(), settings.client_id, create,
+                                                 static_cast<mqtt::iclient_persistence*>(nullptr));
     }
 
     ~Core() {
+        if (diagnosis.joinable()) diagnosis.join();  // bounded by its timeout
         try {
             client->disable_callbacks();
         } catch (const std::exception&) {
@@ -108,9 +127,14 @@ struct PahoMqttLink::Core : std::enable_shared_from_this<Core> {
 
     void install_callbacks();
     void try_connect();
-    mqtt::connect_options connect_options_for(const std::string& uri) const;
+    mqtt::connect_options connect_options_for(const std::string& uri);
     void on_connect_done(std::uint64_t attempt, bool ok, std::string reason);
     void on_connected_now();
+    void report_connect_failure(const std::string& uri, const std::string& reason);
+    void start_diagnosis(const std::string& uri);
+    void on_diagnosis(const std::string& uri, const std::string& verdict);
+    std::string current_password() const;
+    mqtt::ssl_options ssl_options();
     void on_connection_lost(std::string cause);
     void on_publish_done(std::uint64_t id, bool ok, std::string reason);
     void on_subscribe_done(std::uint64_t index, bool ok, std::string reason);
@@ -131,7 +155,13 @@ struct PahoMqttLink::Core : std::enable_shared_from_this<Core> {
     bool stopping = false;
     std::uint64_t attempt = 0;  // tags connect tokens so a stale outcome is ignored
     std::size_t uri_index = 0;
-    std::string last_failure;                   // logged once per change, not once per retry
+    std::string last_failure;  // logged on change, on a refused login, or each minute
+    std::chrono::steady_clock::time_point last_failure_logged{};
+    std::uint64_t failures_in_row = 0;
+    std::string tls_error;      // diagnose_tls's verdict for diagnosed_uri
+    std::string diagnosed_uri;  // cleared on success, so a new failure is diagnosed again
+    bool diagnosing = false;
+    std::thread diagnosis;                      // joined before the Core goes
     std::uint64_t next_id = 1;                  // id 0 is the link's own `online` publish
     std::unordered_set<std::uint64_t> pending;  // handed to Paho, outcome not yet reported
 
@@ -156,29 +186,60 @@ void PahoMqttLink::Core::install_callbacks() {
     });
 }
 
-mqtt::connect_options PahoMqttLink::Core::connect_options_for(const std::string& uri) const {
+mqtt::connect_options PahoMqttLink::Core::connect_options_for(const std::string& uri) {
     mqtt::connect_options opts;
-    opts.set_clean_session(true);
+    opts.set_mqtt_version(settings.mqtt_version);
+    if (settings.mqtt_version >= 5) {
+        opts.set_clean_start(settings.clean_session);
+        // A persistent session in MQTT 5 needs an expiry, or it ends with the connection.
+        if (!settings.clean_session)
+            opts.set_properties(mqtt::properties{
+                {mqtt::property::SESSION_EXPIRY_INTERVAL, std::uint32_t{7 * 24 * 3600}}});
+    } else {
+        opts.set_clean_session(settings.clean_session);
+    }
     opts.set_keep_alive_interval(settings.keepalive_s);
     opts.set_connect_timeout(
         std::max(std::chrono::seconds(1),
                  std::chrono::ceil<std::chrono::seconds>(settings.connect_timeout)));
     opts.set_automatic_reconnect(false);  // our own loop also covers a failed first connect
-    opts.set_max_inflight(kMaxInFlight);
+    opts.set_max_inflight(settings.max_inflight);
     opts.set_servers(mqtt::string_collection::create(uri));
     opts.set_will(
         mqtt::will_options(settings.availability_topic, std::string("offline"), kQos1, true));
     if (!settings.username.empty()) {
         opts.set_user_name(settings.username);
-        opts.set_password(settings.password);
+        opts.set_password(current_password());
     }
-    if (is_tls(uri)) {
-        mqtt::ssl_options ssl;
-        if (!settings.ca_file.empty()) ssl.set_trust_store(settings.ca_file);
-        ssl.set_enable_server_cert_auth(true);
-        opts.set_ssl(std::move(ssl));
-    }
+    if (is_tls(uri)) opts.set_ssl(ssl_options());
     return opts;
+}
+
+// Re-read on every attempt, so an operator can fix or rotate the password
+// without restarting the daemon. An unreadable file sends an empty password
+// (the broker refuses it, and that refusal is reported).
+std::string PahoMqttLink::Core::current_password() const {
+    if (settings.password_file.empty()) return settings.password;
+    std::ifstream in(settings.password_file);
+    std::string line;
+    if (!in || !std::getline(in, line)) {
+        spdlog::warn("MQTT: password_file {} cannot be read", settings.password_file);
+        return {};
+    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line;
+}
+
+mqtt::ssl_options PahoMqttLink::Core::ssl_options() {
+    mqtt::ssl_options ssl;
+    if (!settings.ca_file.empty()) ssl.set_trust_store(settings.ca_file);
+    if (!settings.cert_file.empty()) ssl.set_key_store(settings.cert_file);
+    if (!settings.key_file.empty()) ssl.set_private_key(settings.key_file);
+    ssl.set_enable_server_cert_auth(true);
+    ssl.set_verify(settings.verify_hostname);
+    // No set_error_handler: Paho C++ 1.2 leaves Paho C a dangling pointer for
+    // it (a crash on the first TLS error). tls_diagnosis.hpp says why instead.
+    return ssl;
 }
 
 void PahoMqttLink::Core::try_connect() {
@@ -204,18 +265,69 @@ void PahoMqttLink::Core::on_connect_done(std::uint64_t id, bool ok, std::string 
         return;
     }
     const std::string& uri = settings.uris[uri_index];
-    if (reason != last_failure) {
-        spdlog::warn("MQTT: cannot connect to {}: {}; retrying every {}..{} ms", uri, reason,
-                     settings.reconnect_min.count(), settings.reconnect_max.count());
-        last_failure = reason;
+    if (is_tls(uri) && uri == diagnosed_uri && !tls_error.empty()) {
+        reason += " (TLS: " + tls_error + ")";
+    } else if (is_tls(uri)) {
+        start_diagnosis(uri);
     }
+    report_connect_failure(uri, reason);
     uri_index = (uri_index + 1) % settings.uris.size();
     schedule_retry();
 }
 
+// Every failure goes to the handler; the log gets it when it changes, every
+// time for a refused login (the credentials are wrong now, not just once),
+// and otherwise once a minute with a count, so a long outage stays readable.
+void PahoMqttLink::Core::report_connect_failure(const std::string& uri, const std::string& reason) {
+    ++failures_in_row;
+    const auto now = std::chrono::steady_clock::now();
+    const bool login = reason.find("refused") != std::string::npos;
+    if (reason != last_failure || login || now - last_failure_logged > std::chrono::minutes(1)) {
+        spdlog::warn("MQTT: cannot connect to {}: {} (attempt {}); retrying every {}..{} ms", uri,
+                     reason, failures_in_row, settings.reconnect_min.count(),
+                     settings.reconnect_max.count());
+        last_failure = reason;
+        last_failure_logged = now;
+    }
+    if (handlers.on_connect_failed) handlers.on_connect_failed(uri, reason);
+}
+
+// Threads: the check runs on its own thread (it blocks on the network); the
+// verdict is posted to the io thread. ~Core joins the thread.
+void PahoMqttLink::Core::start_diagnosis(const std::string& uri) {
+    if (diagnosing || uri == diagnosed_uri) return;
+    TlsCheck check;
+    if (!split_host_port(uri, check.host, check.port)) return;
+    check.ca_file = settings.ca_file;
+    check.cert_file = settings.cert_file;
+    check.key_file = settings.key_file;
+    check.verify_hostname = settings.verify_hostname;
+    if (diagnosis.joinable()) diagnosis.join();  // the previous one has finished
+    diagnosing = true;
+    diagnosis = std::thread([&io_ctx = io, weak = weak_from_this(), check, uri] {
+        std::string verdict = diagnose_tls(check, std::chrono::seconds(3));
+        boost::asio::post(io_ctx, [weak, uri, verdict = std::move(verdict)] {
+            if (auto self = weak.lock()) self->on_diagnosis(uri, verdict);
+        });
+    });
+}
+
+void PahoMqttLink::Core::on_diagnosis(const std::string& uri, const std::string& verdict) {
+    diagnosing = false;
+    if (is_connected) return;
+    diagnosed_uri = uri;
+    tls_error = verdict;
+    if (verdict.empty()) return;
+    spdlog::warn("MQTT: cannot connect to {}: TLS: {}", uri, verdict);
+    if (handlers.on_connect_failed) handlers.on_connect_failed(uri, "TLS: " + verdict);
+}
+
 void PahoMqttLink::Core::on_connected_now() {
     is_connected = true;
+    diagnosed_uri.clear();
+    tls_error.clear();
     last_failure.clear();
+    failures_in_row = 0;
     backoff = settings.reconnect_min;
     spdlog::info("MQTT: connected to {} as {}", settings.uris[uri_index], settings.client_id);
     try {
@@ -352,6 +464,10 @@ void PahoMqttLink::start() {
 
 bool PahoMqttLink::connected() const {
     return core_->is_connected;
+}
+
+std::string PahoMqttLink::current_uri() const {
+    return core_->settings.uris[core_->uri_index];
 }
 
 std::uint64_t PahoMqttLink::publish(const std::string& topic, const std::string& payload, int qos,

@@ -1,7 +1,9 @@
 #pragma once
 // MqttLink over Paho C++ async_client (see io/mqtt_link.hpp for the contract).
 //
-// No Paho persistence and no Paho offline buffer: the daemon's Outbox is the
+// A fixed client id and a persistent session (by default), MQTT 3.1.1 or 5,
+// TLS with hostname verification, a password re-read from its file on every
+// attempt. No Paho persistence and no Paho offline buffer: the daemon's Outbox is the
 // only buffer, because Paho silently loses in-flight QoS 1 messages when the
 // broker comes back without the session (DESIGN.md part 4). The link reports
 // every publish it has handed to Paho as failed when the connection drops, so
@@ -22,6 +24,7 @@ class PahoMqttLink final : public MqttLink {
 
     void start() override;
     bool connected() const override;
+    std::string current_uri() const override;
     std::uint64_t publish(const std::string& topic, const std::string& payload, int qos,
                           bool retain) override;
     void stop(std::chrono::milliseconds timeout) override;

@@ -1,7 +1,8 @@
 // MqttLink (Paho) against a real mosquitto on a free loopback port: online and
 // the Last Will, subscriptions, acknowledged publishes, broker loss, restart
 // on the same port (reconnect, resubscribe, `online` again), a broker that is
-// absent at start, failover, and a clean stop.
+// absent at start, failover, and a clean stop; a persistent session, MQTT 5,
+// a password file re-read on every attempt, and a backlog that drains fast.
 
 #include "io/mqtt_link.hpp"
 
@@ -46,6 +47,7 @@ struct Recorder {
     std::condition_variable changed;
     int connects = 0;
     int disconnects = 0;
+    std::vector<std::string> connect_failures;
     std::vector<std::uint64_t> delivered;
     std::vector<std::pair<std::uint64_t, std::string>> failed;
     std::vector<test::Received> messages;
@@ -218,6 +220,9 @@ class MqttLinkTest : public ::testing::Test {
         };
         h.on_failed = [this](std::uint64_t id, const std::string& why) {
             rec_.update([&] { rec_.failed.emplace_back(id, why); });
+        };
+        h.on_connect_failed = [this](const std::string&, const std::string& why) {
+            rec_.update([&] { rec_.connect_failures.push_back(why); });
         };
         on_io([&] {
             link_ = make_paho_link(io_, std::move(s), std::move(h));
@@ -442,6 +447,110 @@ TEST_F(MqttLinkTest, LogsInWithUsernameAndPassword) {
     s.password = "secret";
     start_link(s);
     ASSERT_TRUE(wait_connects(1));
+}
+
+TEST_F(MqttLinkTest, ReportsEveryRefusedLoginAndRereadsThePasswordFile) {
+    test::TempDir dir;
+    const auto passwords = dir.path() / "passwords";
+    Mosquitto::add_password(passwords, "tower", "secret");
+    Mosquitto broker(Mosquitto::Options{.allow_anonymous = false,
+                                        .extra_config = {"password_file " + passwords.string()}});
+    broker.start();
+    const auto pw_file = dir.path() / "tower.pw";
+    test::write_file(pw_file, "wrong\n");
+    auto s = settings({broker.uri()});
+    s.username = "tower";
+    s.password_file = pw_file.string();
+    start_link(s);
+    // Every attempt is reported, not only the first of its kind.
+    ASSERT_TRUE(rec_.wait([&] { return rec_.connect_failures.size() >= 3; }));
+    {
+        std::lock_guard<std::mutex> lock(rec_.mutex);
+        EXPECT_EQ(rec_.connects, 0);
+        for (const auto& why : rec_.connect_failures)
+            EXPECT_NE(why.find("refused: not authorized"), std::string::npos) << why;
+    }
+    test::write_file(pw_file, "secret\r\n");  // fixed while running; CRLF tolerated
+    ASSERT_TRUE(wait_connects(1));
+}
+
+TEST_F(MqttLinkTest, PersistentSessionKeepsQueuedMessagesWhileAway) {
+    Mosquitto broker;
+    broker.start();
+    start_link(settings({broker.uri()}));  // clean_session = false by default
+    ASSERT_TRUE(wait_connects(1));
+    on_io([&] { link_->stop(2s); });
+    MqttProbe console;
+    console.connect(broker.uri());
+    console.publish(kControl, "1", 1, false);  // not retained: only a session keeps it
+    start_link(settings({broker.uri()}));
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.messages.empty(); }));
+    std::lock_guard<std::mutex> lock(rec_.mutex);
+    EXPECT_EQ(rec_.messages[0].topic, kControl);
+    EXPECT_EQ(rec_.messages[0].payload, "1");
+}
+
+TEST_F(MqttLinkTest, SpeaksMqtt5) {
+    Mosquitto broker;
+    broker.start();
+    MqttProbe station;
+    station.connect(broker.uri());
+    station.subscribe(kEvents);
+    auto s = settings({broker.uri()});
+    s.mqtt_version = 5;
+    start_link(s);
+    ASSERT_TRUE(wait_connects(1));
+    const auto id = publish(kEvents, "v5");
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.delivered.empty(); }));
+    EXPECT_EQ(rec_.delivered.front(), id);
+    EXPECT_TRUE(station.wait_for(MqttProbe::message_is(kEvents, "v5"), kWait));
+    broker.stop();  // mosquitto's stdout log is flushed at exit; it names the protocol level
+    EXPECT_NE(test::read_file(broker.log_path()).find("as fg-link-under-test (p5"),
+              std::string::npos)
+        << test::read_file(broker.log_path());
+}
+
+TEST_F(MqttLinkTest, ABacklogOfThousandsDrainsInSeconds) {
+    Mosquitto broker;
+    broker.start();
+    start_link(settings({broker.uri()}));
+    ASSERT_TRUE(wait_connects(1));
+    constexpr std::size_t kBacklog = 5000;
+    const std::string payload(300, 'e');
+    const auto t0 = std::chrono::steady_clock::now();
+    on_io([&] {
+        for (std::size_t i = 0; i < kBacklog; ++i)
+            link_->publish(kEvents, payload, 1, false);
+        return 0;
+    });
+    const bool all = rec_.wait([&] { return rec_.delivered.size() >= kBacklog; }, 20s);
+    {
+        std::lock_guard<std::mutex> lock(rec_.mutex);
+        ASSERT_TRUE(all) << rec_.delivered.size() << " delivered, " << rec_.failed.size()
+                         << " failed, first: "
+                         << (rec_.failed.empty() ? "" : rec_.failed[0].second);
+    }
+    const auto took = std::chrono::steady_clock::now() - t0;
+    EXPECT_LT(took, 10s) << "a window of one message per round trip would take minutes";
+    std::lock_guard<std::mutex> lock(rec_.mutex);
+    EXPECT_TRUE(rec_.failed.empty());
+}
+
+TEST(MqttLinkSettings, RejectsAKeyWithoutACertificateAndAnUnknownVersion) {
+    boost::asio::io_context io;
+    MqttSettings s;
+    s.uris = {"ssl://127.0.0.1:8883"};
+    s.availability_topic = kAvail;
+    s.key_file = "/k.pem";
+    try {
+        make_paho_link(io, s, {});
+        FAIL() << "key_file without cert_file accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("cert_file"), std::string::npos) << e.what();
+    }
+    s.key_file.clear();
+    s.mqtt_version = 3;
+    EXPECT_THROW(make_paho_link(io, s, {}), std::invalid_argument);
 }
 
 TEST(MqttLinkSettings, RejectsBadSettingsNamingThem) {

@@ -112,6 +112,18 @@ bool Mosquitto::running() {
     return process_.running();
 }
 
+void Mosquitto::add_password(const std::filesystem::path& file, const std::string& user,
+                             const std::string& password) {
+    std::vector<std::string> argv = {"/usr/bin/mosquitto_passwd", "-b"};
+    if (!std::filesystem::exists(file)) argv.push_back("-c");
+    argv.insert(argv.end(), {file.string(), user, password});
+    const auto log = file.string() + ".log";
+    auto p = Process::spawn(argv, log);
+    if (p.wait_exit(std::chrono::seconds(10)) != 0) {
+        throw std::runtime_error("mosquitto_passwd failed: " + read_file(log));
+    }
+}
+
 std::string Mosquitto::uri() const {
     return "tcp://127.0.0.1:" + std::to_string(port_);
 }

@@ -8,6 +8,8 @@
 //
 // Anonymous access, no persistence (a restart forgets retained messages and
 // sessions) unless Options says otherwise. The broker's log is log_path().
+// extra_config lines follow the listener line, so TLS settings (cafile,
+// certfile, keyfile) given there apply to the listener.
 
 #include <chrono>
 #include <filesystem>
@@ -42,6 +44,10 @@ class Mosquitto {
     void pause();
     void resume();
     bool running();
+
+    /// Adds (or replaces) user's password in a mosquitto password file (mosquitto_passwd).
+    static void add_password(const std::filesystem::path& file, const std::string& user,
+                             const std::string& password);
 
     int port() const { return port_; }
     /// tcp://127.0.0.1:<port>

@@ -45,6 +45,21 @@ void MqttProbe::connect(const std::string& uri, std::chrono::milliseconds timeou
     mqtt::connect_options opts;
     opts.set_clean_session(clean_session_);
     opts.set_keep_alive_interval(30);
+    if (!user_.empty()) {
+        opts.set_user_name(user_);
+        opts.set_password(password_);
+    }
+    if (!ca_file_.empty()) {
+        mqtt::ssl_options ssl;
+        ssl.set_trust_store(ca_file_);
+        ssl.set_enable_server_cert_auth(true);
+        ssl.set_verify(true);
+        if (!cert_file_.empty()) {
+            ssl.set_key_store(cert_file_);
+            ssl.set_private_key(key_file_);
+        }
+        opts.set_ssl(std::move(ssl));
+    }
     await(client_->connect(opts), timeout, "connect to " + uri);
 }
 

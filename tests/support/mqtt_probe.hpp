@@ -55,6 +55,18 @@ class MqttProbe {
     /// false: a persistent session (fixed client id), so a broker with
     /// persistence queues QoS 1 messages for this probe while it is away.
     void set_clean_session(bool clean) { clean_session_ = clean; }
+    /// Log in with these on the next connect().
+    void set_credentials(std::string user, std::string password) {
+        user_ = std::move(user);
+        password_ = std::move(password);
+    }
+    /// For ssl:// URIs: trust this PEM CA (hostname verified).
+    void set_ca_file(std::string ca_file) { ca_file_ = std::move(ca_file); }
+    /// For ssl:// URIs: present this client certificate (PEM) and key.
+    void set_client_cert(std::string cert_file, std::string key_file) {
+        cert_file_ = std::move(cert_file);
+        key_file_ = std::move(key_file);
+    }
 
     /// The first message received so far (oldest first) or arriving within
     /// `timeout` that satisfies pred; nullopt on timeout. Call clear() first
@@ -73,6 +85,11 @@ class MqttProbe {
 
     std::string client_id_;
     bool clean_session_ = true;
+    std::string user_;
+    std::string password_;
+    std::string ca_file_;
+    std::string cert_file_;
+    std::string key_file_;
     std::unique_ptr<mqtt::async_client> client_;
     mutable std::mutex mutex_;
     std::condition_variable arrived_;

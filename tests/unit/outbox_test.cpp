@@ -180,5 +180,70 @@ TEST(Outbox, LargeBacklogDrainsWithWindow) {
     EXPECT_EQ(box.size(), 0u);
 }
 
+TEST(OutboxBytes, DropsTheOldestToStayUnderTheByteBoundAndReportsThem) {
+    Outbox box(100, 10, 10);
+    const auto s1 = box.push("t", "aaaa");
+    const auto s2 = box.push("t", "bbbb");
+    EXPECT_EQ(box.bytes(), 8u);
+    const auto s3 = box.push("t", "cccc");  // 12 > 10: the oldest goes
+    EXPECT_EQ(box.size(), 2u);
+    EXPECT_EQ(box.bytes(), 8u);
+    EXPECT_EQ(box.dropped(), 1u);
+    EXPECT_EQ(box.take_evicted(), std::vector<std::uint64_t>{s1});
+    EXPECT_TRUE(box.take_evicted().empty());  // handed over once
+    EXPECT_EQ(take_all(box), (Payloads{"bbbb", "cccc"}));
+    EXPECT_TRUE(box.acknowledge(s2));
+    EXPECT_FALSE(box.acknowledge(s2));
+    EXPECT_EQ(box.bytes(), 4u);
+    (void)s3;
+}
+
+TEST(OutboxBytes, AMessageBiggerThanTheBoundIsKeptAlone) {
+    Outbox box(100, 10, 4);
+    box.push("t", "ab");
+    box.push("t", "0123456789");
+    EXPECT_EQ(box.size(), 1u);
+    EXPECT_EQ(box.dropped(), 1u);
+    EXPECT_EQ(take_all(box), (Payloads{"0123456789"}));
+}
+
+TEST(OutboxBytes, CountBoundAlsoReportsEvicted) {
+    Outbox box(2, 10);
+    const auto s1 = box.push("t", "a");
+    box.push("t", "b");
+    box.push("t", "c");
+    EXPECT_EQ(box.take_evicted(), std::vector<std::uint64_t>{s1});
+}
+
+TEST(OutboxRestore, KeepsRecoveredSeqsAndContinuesAfterThem) {
+    Outbox box(10, 10);
+    box.restore(OutboxMessage{7, "t", "x"});
+    box.restore(OutboxMessage{9, "t", "y"});
+    EXPECT_EQ(box.next_seq(), 10u);
+    box.set_next_seq(5);  // never lowered
+    EXPECT_EQ(box.next_seq(), 10u);
+    box.set_next_seq(42);
+    EXPECT_EQ(box.push("t", "z"), 42u);
+    EXPECT_EQ(take_all(box), (Payloads{"x", "y", "z"}));
+    EXPECT_THROW(box.restore(OutboxMessage{3, "t", "old"}), std::invalid_argument);
+}
+
+TEST(OutboxRestore, BoundsApplyToRecoveredMessages) {
+    Outbox box(2, 10);
+    for (std::uint64_t seq = 1; seq <= 5; ++seq)
+        box.restore(OutboxMessage{seq, "t", std::to_string(seq)});
+    EXPECT_EQ(box.size(), 2u);
+    EXPECT_EQ(box.dropped(), 3u);
+    EXPECT_EQ(box.take_evicted(), (std::vector<std::uint64_t>{1, 2, 3}));
+    const auto snap = box.snapshot();
+    ASSERT_EQ(snap.size(), 2u);
+    EXPECT_EQ(snap[0].seq, 4u);
+    EXPECT_EQ(snap[1].payload, "5");
+}
+
+TEST(OutboxRestore, ZeroByteBoundIsRefused) {
+    EXPECT_THROW(Outbox(1, 1, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fg
