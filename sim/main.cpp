@@ -15,12 +15,14 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <variant>
 
 #include "core/config.hpp"
+#include "sim/control_fifo.hpp"
 #include "sim/sim_controller.hpp"
 
 namespace po = boost::program_options;
@@ -35,6 +37,9 @@ struct SimOptions {
     int stationary_is_moving = 1;
     double start_heading = 0.0;
     std::string link;
+    std::string control;  ///< --control FIFO for fault injection
+    std::string travel = "continuous";
+    fg::TravelSettings travel_settings;
 };
 
 /// A flag's value outside its range: throws po::error naming the flag and what is allowed.
@@ -64,7 +69,15 @@ po::options_description describe(SimOptions& o) {
         "stationary-is-moving", po::value(&o.stationary_is_moving)->default_value(1),
         "is_moving value reported while not stepping, 0|1")(
         "start-heading", po::value(&o.start_heading)->default_value(0.0),
-        "heading at start, deg [0, 360)");
+        "heading at start, deg [0, 360)")(
+        "control", po::value(&o.control),
+        "read fault-injection lines from a FIFO created at PATH (docs/simulator.md)")(
+        "travel", po::value(&o.travel)->default_value(o.travel),
+        "continuous | limited (a cable stop outside --limit-min..--limit-max)")(
+        "limit-min", po::value(&o.travel_settings.limit_min_deg)->default_value(0.0),
+        "limited travel: reachable arc starts here, deg [0, 360)")(
+        "limit-max", po::value(&o.travel_settings.limit_max_deg)->default_value(0.0),
+        "limited travel: reachable arc ends here (clockwise), deg [0, 360)");
     return d;
 }
 
@@ -76,6 +89,11 @@ void validate(const SimOptions& o) {
     check_range("settle-ms", p.settle_ms, 0, 10000, false, false);
     check_range("step", p.step_deg, 0, 360, true, false);
     check_range("start-heading", o.start_heading, 0, 360, false, true);
+    check_range("limit-min", o.travel_settings.limit_min_deg, 0, 360, false, true);
+    check_range("limit-max", o.travel_settings.limit_max_deg, 0, 360, false, true);
+    if (o.travel != "continuous" && o.travel != "limited") {
+        throw po::error("--travel = " + o.travel + ": allowed continuous or limited");
+    }
     if (o.stationary_is_moving != 0 && o.stationary_is_moving != 1) {
         throw po::error("--stationary-is-moving = " + std::to_string(o.stationary_is_moving) +
                         ": allowed 0 or 1");
@@ -99,6 +117,8 @@ std::variant<SimOptions, int> parse(int argc, char** argv) {
         }
         po::notify(vm);
         validate(o);
+        o.travel_settings.travel =
+            o.travel == "limited" ? fg::Travel::Limited : fg::Travel::Continuous;
     } catch (const po::error& e) {
         std::cerr << "firegimbal-sim: " << e.what() << " (see --help)\n";
         return kExitUsage;
@@ -109,16 +129,30 @@ std::variant<SimOptions, int> parse(int argc, char** argv) {
 int run(const SimOptions& o) {
     boost::asio::io_context io;
     fg::SimController sim(io, o.physics, o.stationary_is_moving, o.link, o.start_heading);
+    sim.set_travel(o.travel_settings);
     sim.set_on_command([](const std::string& line) {
         // io_context thread.
         spdlog::info("command '{}'", line);
     });
+    std::unique_ptr<fg::ControlFifo> control;
+    if (!o.control.empty()) {
+        control = std::make_unique<fg::ControlFifo>(io, o.control, [&sim](const std::string& line) {
+            // io_context thread.
+            if (auto error = sim.control(line)) {
+                spdlog::warn("{}", *error);
+            } else {
+                spdlog::info("control '{}'", line);
+            }
+        });
+        control->start();
+    }
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](const boost::system::error_code& ec, int sig) {
         // io_context thread.
         if (ec) return;
         spdlog::info("signal {}: stopping", sig);
         sim.stop();
+        if (control) control->stop();
         io.stop();
     });
     sim.start();

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/sweep_plan_travel.hpp"
+
 namespace fg {
 
 namespace {
@@ -87,11 +89,18 @@ void MotorModel::command(std::string_view raw, TimePoint now) {
 
 bool MotorModel::apply(std::string_view line) {
     if (line == "p") {
-        drive_to_unwrapped(axis_.target + physics_.step_deg);
+        if (travel_.travel == Travel::Continuous) {
+            drive_to_unwrapped(axis_.target + physics_.step_deg);
+            return true;
+        }
+        // Past the cable limit: back to the other limit, the long way.
+        double next = wrap_heading(axis_.target + physics_.step_deg);
+        if (unreachable_reason(next, travel_)) next = travel_.limit_min_deg;
+        drive_to_unwrapped(axis_.target + travel_delta(wrap_heading(axis_.target), next, travel_));
         return true;
     }
     if (const auto h = parse_kd(line)) {
-        drive_to_unwrapped(axis_.pos + shortest_delta(axis_.pos, *h));
+        drive_to_unwrapped(axis_.pos + travel_delta(wrap_heading(axis_.pos), *h, travel_));
         return true;
     }
     if (is_homing_step(line)) {
@@ -109,7 +118,17 @@ void MotorModel::drive_to_unwrapped(double target) {
     axis_.stopped_at.reset();
 }
 
+void MotorModel::set_faults(const SimFaults& faults, TimePoint now) {
+    advance(now);
+    faults_ = faults;
+}
+
 void MotorModel::advance(TimePoint now) {
+    if (faults_.stall) {  // stalled: the axis holds, a pending move waits
+        axis_.vel = 0.0;
+        if (axis_.t < now) axis_.t = now;
+        return;
+    }
     while (axis_.stepping && axis_.t < now) {
         const auto dt = std::min<Clock::duration>(kStep, now - axis_.t);
         axis_.t += dt;
@@ -169,12 +188,14 @@ MotorTelemetry MotorModel::telemetry(TimePoint now) const {
     t.Xerr = std::llround((axis_.vel * kTrackingLagS - offset) * kCountsPerDeg);
     // StallGuard reads high when unloaded and falls with speed; a small ripple keeps it alive.
     t.sgt_val = std::llround(420.0 - 160.0 * speed + 6.0 * std::sin(since_start * 7.3));
-    t.sgt_stat = 0;
+    t.sgt_stat = faults_.stall ? 1 : 0;
+    if (faults_.stall) t.sgt_val = 0;
     t.is_moving = axis_.stepping ? 1 - stationary_ : stationary_;
     t.control_status = axis_.stepping ? 1 : (offset != 0.0 ? 2 : 0);
     t.hdg = hdg;
-    t.deviation_warn = 0;
-    t.temp = 24.0 + 4.0 * std::sin(kTwoPi * since_start / kTempPeriodS);
+    t.deviation_warn = faults_.deviation ? 1 : 0;
+    t.Xerr += faults_.xerr_offset;
+    t.temp = faults_.temp_c.value_or(24.0 + 4.0 * std::sin(kTwoPi * since_start / kTempPeriodS));
     t.humid = 40.0 + 8.0 * std::sin(kTwoPi * since_start / kHumidPeriodS + 1.0);
     // The fan starts at 20 C and is full on at about 33 C.
     t.fan_pwm = std::clamp<std::int64_t>(std::llround((t.temp - 20.0) * 20.0), 0, 255);

@@ -14,11 +14,14 @@
 // |----------|----------------------------------------------------------------|
 // | p        | advance step_deg (positive direction) from the current target  |
 // | kd<h>    | drive to h (any finite number, taken modulo 360) the short way |
+// |          | (limited travel: the way that avoids the cable stop)           |
 // | r e q    | homing steps: recorded, no motion                              |
 // | y        | homing step: recorded, no motion (no re-zero: Xenc = heading)  |
 // | ud56     | homing step: recorded, no motion                               |
 // | other    | ignored and counted (unknown_commands())                       |
-// Empty lines are ignored and not counted.
+// Empty lines are ignored and not counted. With limited travel `p` past limit_max goes
+// back to limit_min (the long way) and kd to a heading beyond a limit stops at that limit.
+// Injected faults (sim/sim_faults.hpp) change the telemetry; a stall freezes the axis.
 //
 // Not thread-safe: one owner (the simulator's io_context thread) calls everything.
 
@@ -30,8 +33,10 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/sweep_plan_types.hpp"
 #include "core/telemetry.hpp"
 #include "core/time.hpp"
+#include "sim/sim_faults.hpp"
 
 namespace fg {
 
@@ -72,6 +77,12 @@ class MotorModel {
     const std::vector<std::string>& homing_steps() const { return homing_; }
     std::uint64_t unknown_commands() const { return unknown_; }
 
+    /// The mount's travel (default continuous); takes effect from the next command.
+    void set_travel(const TravelSettings& travel) { travel_ = travel; }
+    /// Advances to `now`, then shows `faults` from then on.
+    void set_faults(const SimFaults& faults, TimePoint now);
+    const SimFaults& faults() const { return faults_; }
+
   private:
     /// Axis state on an unwrapped degree scale (positions may leave [0, 360) mid-move).
     struct Axis {
@@ -95,6 +106,8 @@ class MotorModel {
     std::deque<std::string> commands_;
     std::vector<std::string> homing_;
     std::uint64_t unknown_ = 0;
+    TravelSettings travel_;
+    SimFaults faults_;
 };
 
 /// Normalises any finite angle to [0, 360).

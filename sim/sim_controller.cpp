@@ -102,6 +102,13 @@ void SimController::on_read(std::size_t n) {
     }
 }
 
+std::optional<std::string> SimController::control(std::string_view line) {
+    SimFaults faults = model_.faults();
+    if (auto error = apply_fault_line(line, faults)) return error;
+    model_.set_faults(faults, Clock::now());
+    return std::nullopt;
+}
+
 void SimController::schedule_tick() {
     next_tick_ += period_;
     const auto now = Clock::now();
@@ -120,6 +127,7 @@ void SimController::tick() {
     const auto now = Clock::now();
     model_.advance(now);
     heading_.store(model_.heading(now), std::memory_order_relaxed);
+    if (model_.faults().silent) return;  // injected: the controller went quiet
     const bool bare = ++ticks_ % kBareNewlineEvery == 0;
     const std::string line = format_telemetry(model_.telemetry(now)) + (bare ? "\n" : "\r\n");
     const std::size_t written = pty_.write_or_drop(line);

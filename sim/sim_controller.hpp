@@ -18,7 +18,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/config.hpp"
 #include "core/line_splitter.hpp"
@@ -54,6 +56,12 @@ class SimController {
     void set_on_command(std::function<void(const std::string& line)> cb) {
         on_command_ = std::move(cb);
     }
+
+    /// The mount's travel (continuous by default). Call before start().
+    void set_travel(const TravelSettings& travel) { model_.set_travel(travel); }
+    /// Applies one fault-injection line (sim/sim_faults.hpp) on the io_context's thread;
+    /// returns the error for a line it does not understand (nothing changes then).
+    std::optional<std::string> control(std::string_view line);
 
     std::uint64_t telemetry_sent() const { return sent_.load(); }
     /// Telemetry bytes the pty did not take (no client reading, queue full).

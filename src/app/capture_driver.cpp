@@ -1,5 +1,7 @@
 #include "app/capture_driver.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <type_traits>
 
@@ -14,17 +16,27 @@ UnixMs unix_now_ms() {
 
 }  // namespace
 
-CaptureDriver::CaptureDriver(boost::asio::io_context& io, CycleSettings settings, Hooks hooks)
-    : cycle_(settings), hooks_(std::move(hooks)), timer_(io) {}
+CaptureDriver::CaptureDriver(boost::asio::io_context& io, CycleSettings settings,
+                             HealthSettings health, Hooks hooks)
+    : cycle_(settings),
+      health_settings_(health),
+      health_(health, Clock::now()),
+      hooks_(std::move(hooks)),
+      timer_(io) {}
 
 void CaptureDriver::start(ControlMode mode, std::optional<double> target_deg) {
     running_ = true;
+    // The health clock starts now: staleness counts from when capture began.
+    health_ = MotorHealth(health_settings_, Clock::now());
+    execute(cycle_.set_hold(!hold_reason().empty(), hold_reason(), Clock::now()));
     execute(cycle_.start(mode, target_deg, Clock::now()));
 }
 
 void CaptureDriver::on_telemetry(const MotorTelemetry& t) {
     if (!running_) return;
-    execute(cycle_.on_telemetry(t, Clock::now()));
+    const auto now = Clock::now();
+    handle(health_.on_telemetry(t, now));
+    execute(cycle_.on_telemetry(t, now));
 }
 
 void CaptureDriver::set_mode(ControlMode mode, std::optional<double> target_deg) {
@@ -37,15 +49,61 @@ void CaptureDriver::capture_now() {
     execute(cycle_.capture_now(Clock::now()));
 }
 
+void CaptureDriver::set_homing_hold(bool held) {
+    homing_hold_ = held;
+    update_hold();
+}
+
+std::string CaptureDriver::hold_reason() const {
+    if (homing_hold_) return "homing";
+    if (health_.position_trusted()) return "";
+    std::string r = "fault:";
+    for (Fault f : health_.faults())
+        r += std::string(r.back() == ':' ? " " : ", ") + to_string(f);
+    return r;
+}
+
 void CaptureDriver::stop() {
     running_ = false;
     timer_.cancel();
 }
 
+void CaptureDriver::update_hold() {
+    if (!running_) return;  // start() applies it
+    const std::string reason = hold_reason();
+    execute(cycle_.set_hold(!reason.empty(), reason, Clock::now()));
+}
+
+void CaptureDriver::handle(const HealthEvents& events) {
+    bool trust_changed = false;
+    bool regained = false;
+    for (const HealthEvent& e : events) {
+        using K = HealthEvent::Kind;
+        const bool bad =
+            e.kind == K::FaultRaised || e.kind == K::WarningRaised || e.kind == K::TrustLost;
+        if (bad) {
+            spdlog::warn("{}", e.message);
+        } else {
+            spdlog::info("{}", e.message);
+        }
+        trust_changed |= e.kind == K::TrustLost || e.kind == K::TrustRegained;
+        regained |= e.kind == K::TrustRegained;
+        if (hooks_.on_health) hooks_.on_health(e);
+    }
+    if (regained && rehome_on_recovery_ && hooks_.rehome) {
+        spdlog::info(
+            "motor health: re-homing before capture resumes ([health] rehome_on_recovery)");
+        hooks_.rehome();  // sets the homing hold first, so capture stays held
+    }
+    if (trust_changed) update_hold();
+}
+
 void CaptureDriver::execute(const Actions& actions) {
+    ++depth_;
+    std::optional<std::string> timed_out;
     for (const auto& a : actions) {
         std::visit(
-            [this](const auto& act) {
+            [&](const auto& act) {
                 using T = std::decay_t<decltype(act)>;
                 if constexpr (std::is_same_v<T, action::SendCommand>) {
                     hooks_.send_line(encode_command(act.command));
@@ -55,21 +113,28 @@ void CaptureDriver::execute(const Actions& actions) {
                     hooks_.trigger_all(tag);
                 } else if constexpr (std::is_same_v<T, action::CycleFinished>) {
                     hooks_.on_finished(act.cycle);
-                } else {
+                } else if constexpr (std::is_same_v<T, action::CycleAborted>) {
                     hooks_.on_aborted(act.cycle, act.reason);
+                    if (act.stop_timeout) timed_out = act.reason;
+                } else {
+                    spdlog::info("sweep: resume_after expired, back to the automatic sweep");
+                    if (hooks_.on_resumed) hooks_.on_resumed();
                 }
             },
             a);
     }
-    rearm();
+    // After the actions: the fault may hold the cycle, which answers with more actions.
+    if (timed_out) handle(health_.on_stop_timeout(*timed_out, Clock::now()));
+    if (--depth_ == 0) rearm();
 }
 
 // Runs on the control thread. One timer, re-armed after every event, so the
-// process sleeps until the cycle's next deadline.
+// process sleeps until the earlier of the cycle's and the health check's deadlines.
 void CaptureDriver::rearm() {
     timer_.cancel();
     if (!running_) return;
-    const auto deadline = cycle_.next_deadline();
+    auto deadline = cycle_.next_deadline();
+    if (const auto h = health_.next_deadline()) deadline = deadline ? std::min(*deadline, *h) : *h;
     if (!deadline) return;
     timer_.expires_at(*deadline);
     timer_.async_wait([this](const boost::system::error_code& ec) {
@@ -79,7 +144,11 @@ void CaptureDriver::rearm() {
 
 void CaptureDriver::on_timer() {
     if (!running_) return;
-    execute(cycle_.on_tick(Clock::now()));
+    const auto now = Clock::now();
+    ++depth_;
+    handle(health_.on_tick(now));
+    execute(cycle_.on_tick(now));
+    if (--depth_ == 0) rearm();
 }
 
 }  // namespace fg

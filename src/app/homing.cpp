@@ -6,35 +6,55 @@ namespace fg {
 
 Homing::Homing(boost::asio::io_context& io, std::chrono::milliseconds wait,
                std::function<void(const std::string& line)> send_line)
-    : timer_(io), wait_(wait), send_line_(std::move(send_line)), steps_(homing_sequence()) {}
+    : timer_(io), wait_(wait), send_line_(std::move(send_line)), steps_(homing_sequence()) {
+    progress_.steps = static_cast<int>(steps_.size());
+}
 
 void Homing::start(std::function<void()> done) {
+    if (progress_.active) return;
     done_ = std::move(done);
     index_ = 0;
-    spdlog::info("homing: endstop-finding sequence started ({} steps)", steps_.size());
+    progress_ =
+        HomingProgress{true, "", 0, static_cast<int>(steps_.size()), std::nullopt, "running"};
+    spdlog::info("homing: endstop-finding sequence started ({} steps, wait {} s)", steps_.size(),
+                 std::chrono::duration<double>(wait_).count());
     next();
 }
 
 void Homing::cancel() {
     timer_.cancel();
+    if (!progress_.active) return;
+    progress_.active = false;
+    progress_.wait_until.reset();
+    progress_.result = "cancelled";
+    spdlog::info("homing: cancelled after step {}/{}", progress_.step_index, progress_.steps);
 }
 
 void Homing::next() {
+    progress_.wait_until.reset();
     while (index_ < steps_.size()) {
         const HomingStep& step = steps_[index_++];
-        spdlog::info("homing: sending '{}'", step.line);
+        progress_.step = step.line;
+        progress_.step_index = static_cast<int>(index_);
+        spdlog::info("homing: step {}/{}: sending '{}'", index_, steps_.size(), step.line);
         send_line_(step.line);
-        if (step.wait_after) {
+        if (step.wait_after && wait_.count() > 0) {
             spdlog::info("homing: waiting {} s", std::chrono::duration<double>(wait_).count());
-            timer_.expires_after(wait_);
+            progress_.wait_until = Clock::now() + wait_;
+            timer_.expires_at(*progress_.wait_until);
             timer_.async_wait([this](const boost::system::error_code& ec) {
-                if (!ec) next();
+                // io_context thread.
+                if (!ec && progress_.active) next();
             });
+            if (on_progress_) on_progress_();
             return;
         }
     }
+    progress_.active = false;
+    progress_.result = "done";
     spdlog::info("homing: done");
-    if (done_) done_();
+    if (done_) done_();  // first: it releases capture, so the Status below shows that
+    if (on_progress_) on_progress_();
 }
 
 }  // namespace fg

@@ -57,6 +57,7 @@ CycleSettings validated(CycleSettings s) {
     s.stop_delay = std::max(s.stop_delay, kMinStopDelay);
     require(s.stop_timeout > s.stop_delay,
             "stop_timeout must be longer than stop_delay (at least 100 ms)");
+    require(s.resume_after.count() >= 0, "resume_after must be >= 0 ms (0 = never)");
     return s;
 }
 
@@ -84,7 +85,7 @@ const char* to_string(ControlMode mode) {
     return "?";
 }
 
-CaptureCycle::CaptureCycle(CycleSettings settings) : s_(validated(settings)) {}
+CaptureCycle::CaptureCycle(CycleSettings settings) : s_(validated(settings)), plan_(s_.plan) {}
 
 Actions CaptureCycle::start(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
     if (started_) return set_mode(mode, target_deg, now);
@@ -102,11 +103,11 @@ Actions CaptureCycle::on_telemetry(const MotorTelemetry& t, TimePoint now) {
     Actions out;
     last_ = t;
     const bool stopping_before = phase_ == Phase::Stopping;
-    const std::uint64_t cycle_before = cycle_;
+    const std::uint64_t requests_before = requests_;
     advance(now, out);
-    // A sample that arrives in the call that issued the stop request was measured
-    // before the controller saw it: it does not count.
-    if (phase_ == Phase::Stopping && stopping_before && cycle_ == cycle_before) {
+    // A sample that arrives in the call that issued the stop request (or a leg's kd)
+    // was measured before the controller saw it: it does not count.
+    if (phase_ == Phase::Stopping && stopping_before && requests_ == requests_before) {
         samples_.push_back(t.hdg);
         while (samples_.size() > static_cast<std::size_t>(s_.stable_samples)) {
             samples_.pop_front();
@@ -123,14 +124,26 @@ Actions CaptureCycle::on_tick(TimePoint now) {
 }
 
 Actions CaptureCycle::set_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
-    assert(!target_deg || (*target_deg >= 0.0 && *target_deg < 360.0));
     Actions out;
     advance(now, out);  // settle whatever was already due under the old mode
+    change_mode(mode, target_deg, now, out);
+    return out;
+}
+
+void CaptureCycle::change_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now,
+                               Actions& out) {
+    assert(!target_deg || (*target_deg >= 0.0 && *target_deg < 360.0));
     const bool target_changed = target_deg && (!target_ || *target_deg != *target_);
     if (target_deg) target_ = *target_deg;
     const bool changed = mode != mode_ || (mode == ControlMode::Point && target_changed);
     mode_ = mode;
-    if (!started_ || !changed) return out;
+    if (!started_ || !changed) return;
+    // An operator pointed the gimbal: back to the sweep after resume_after (if set).
+    if (mode_ == ControlMode::Point && s_.resume_after.count() > 0) {
+        resume_at_ = now + s_.resume_after;
+    } else {
+        resume_at_.reset();
+    }
 
     const bool run = mode_ != ControlMode::Pause;
     switch (phase_) {
@@ -149,7 +162,38 @@ Actions CaptureCycle::set_mode(ControlMode mode, std::optional<double> target_de
             break;
     }
     advance(now, out);
+}
+
+Actions CaptureCycle::set_hold(bool held, const std::string& reason, TimePoint now) {
+    Actions out;
+    advance(now, out);
+    if (held == held_) return out;
+    held_ = held;
+    if (held && phase_ != Phase::Waiting) {
+        abort_cycle("capture held: " + reason, out);
+        run_next_at_once_ = false;
+        next_start_ = now;  // due at once when released
+    } else if (!held && started_ && mode_ != ControlMode::Pause) {
+        next_start_ = now;
+    }
+    advance(now, out);
     return out;
+}
+
+std::optional<double> CaptureCycle::goal() const {
+    switch (mode_) {
+        case ControlMode::Point:
+            return target_;
+        case ControlMode::Sweep:
+            return plan_.heading();
+        case ControlMode::Pause:
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+bool CaptureCycle::resume_due(TimePoint now) const {
+    return started_ && mode_ == ControlMode::Point && resume_at_ && now >= *resume_at_;
 }
 
 Actions CaptureCycle::capture_now(TimePoint now) {
@@ -167,19 +211,22 @@ Actions CaptureCycle::capture_now(TimePoint now) {
 
 std::optional<TimePoint> CaptureCycle::next_deadline() const {
     if (!started_) return std::nullopt;
+    const std::optional<TimePoint> resume = mode_ == ControlMode::Point ? resume_at_ : std::nullopt;
     switch (phase_) {
         case Phase::Waiting:
-            if (!next_start_ || !can_start()) return std::nullopt;  // paused / no heading yet
-            return next_start_;
+            // paused / held / no heading yet: only the resume time, if any
+            if (!next_start_ || !can_start() || held_) return resume;
+            return resume ? std::min(*resume, *next_start_) : *next_start_;
         case Phase::Stopping: {
             // Until stop_delay has been checked once, its expiry may start the
             // triggers; after that only telemetry or the timeout can change anything.
             const TimePoint delay_at = stop_requested_ + s_.stop_delay;
-            if (last_now_ < delay_at) return delay_at;
-            return stop_requested_ + s_.stop_timeout;
+            const TimePoint at =
+                last_now_ < delay_at ? delay_at : stop_requested_ + s_.stop_timeout;
+            return resume ? std::min(*resume, at) : at;
         }
         case Phase::Triggering:
-            return next_trigger_at_;
+            return resume ? std::min(*resume, next_trigger_at_) : next_trigger_at_;
     }
     return std::nullopt;
 }
@@ -187,6 +234,12 @@ std::optional<TimePoint> CaptureCycle::next_deadline() const {
 // Carries out everything due at `now`, in order, until nothing more is.
 void CaptureCycle::advance(TimePoint now, Actions& out) {
     last_now_ = std::max(last_now_, now);
+    if (resume_due(now)) {
+        resume_at_.reset();
+        out.emplace_back(action::ResumedSweep{});
+        change_mode(ControlMode::Sweep, std::nullopt, now, out);  // advances itself
+        return;
+    }
     for (;;) {
         bool progressed = false;
         switch (phase_) {
@@ -205,11 +258,15 @@ void CaptureCycle::advance(TimePoint now, Actions& out) {
 }
 
 bool CaptureCycle::can_start() const {
+    if (mode_ == ControlMode::Pause) return true;
+    // A limited mount's route depends on where the gimbal is: wait for a heading.
+    const bool drives = mode_ == ControlMode::Point || plan_.kind() == SweepKind::Headings;
+    if (drives && s_.travel.travel == Travel::Limited && !last_) return false;
     return mode_ != ControlMode::Point || target_.has_value() || last_.has_value();
 }
 
 bool CaptureCycle::try_start(TimePoint now, Actions& out) {
-    if (!started_ || !next_start_ || *next_start_ > now || !can_start()) return false;
+    if (!started_ || held_ || !next_start_ || *next_start_ > now || !can_start()) return false;
     begin_cycle(now, out);
     return true;
 }
@@ -221,27 +278,58 @@ void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
     cycle_started_ = now;
     stop_requested_ = now;
     samples_.clear();
+    legs_.clear();
+    ++requests_;
+    cycle_mode_ = mode_;
     switch (mode_) {
         case ControlMode::Sweep:
-            out.emplace_back(action::SendCommand{cmd::Stop{}});
+            if (const auto h = plan_.heading()) {
+                send_first_leg(*h, out);
+            } else {
+                out.emplace_back(action::SendCommand{cmd::Stop{}});
+            }
             break;
         case ControlMode::Point:
             // Never given a target: hold where the gimbal is, and keep holding there.
             if (!target_) target_ = normalized_heading(last_->hdg);
-            out.emplace_back(action::SendCommand{cmd::DriveTo{*target_}});
+            send_first_leg(*target_, out);
             break;
         case ControlMode::Pause:
             break;  // capture_now: shoot where it stands
     }
 }
 
+void CaptureCycle::send_first_leg(double goal, Actions& out) {
+    const double from = last_ ? last_->hdg : goal;
+    for (double h : route(from, goal, s_.travel))
+        legs_.push_back(h);
+    out.emplace_back(action::SendCommand{cmd::DriveTo{legs_.front()}});
+}
+
+// At rest at an intermediate heading of a limited-mount route: send the next leg,
+// which is a new stop request with its own delay and timeout.
+bool CaptureCycle::next_leg(TimePoint now, Actions& out) {
+    legs_.pop_front();
+    stop_requested_ = now;
+    samples_.clear();
+    ++requests_;
+    out.emplace_back(action::SendCommand{cmd::DriveTo{legs_.front()}});
+    return true;
+}
+
 bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
     if (now >= stop_requested_ + s_.stop_timeout) {
-        abort_cycle(timeout_reason(), out);
+        abort_cycle(timeout_reason(), out, true);
+        if (cycle_mode_ == ControlMode::Sweep) {
+            plan_.skip();  // an unreachable heading must not stall the whole sweep
+            arrived_at_.reset();
+        }
         end_cycle(now);
         return true;
     }
     if (now < stop_requested_ + s_.stop_delay || !stationary()) return false;
+    if (legs_.size() > 1) return next_leg(now, out);
+    if (cycle_mode_ == ControlMode::Sweep && plan_.capture() == 0) arrived_at_ = now;
     phase_ = Phase::Triggering;
     next_trigger_index_ = 0;
     next_trigger_at_ = now;  // the first trigger at the moment stationary is detected
@@ -264,7 +352,7 @@ bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
     out.emplace_back(action::Trigger{tag});
     if (tag.keep) {
         out.emplace_back(action::CycleFinished{cycle_});
-        end_cycle(now);
+        end_cycle(now, due_after_capture(now));
     } else {
         ++next_trigger_index_;
         // From now, not from the planned time: a late timer never squeezes triggers.
@@ -273,23 +361,37 @@ bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
     return true;
 }
 
-void CaptureCycle::abort_cycle(std::string reason, Actions& out) {
-    out.emplace_back(action::CycleAborted{cycle_, std::move(reason)});
+void CaptureCycle::abort_cycle(std::string reason, Actions& out, bool stop_timeout) {
+    out.emplace_back(action::CycleAborted{cycle_, std::move(reason), stop_timeout});
     phase_ = Phase::Waiting;
     samples_.clear();
+    legs_.clear();
+}
+
+// After a kept frame: the plan moves on (the next stop no sooner than the dwell after
+// arriving), or the next capture at the same heading starts at once.
+TimePoint CaptureCycle::due_after_capture(TimePoint now) {
+    TimePoint due = std::max(now, cycle_started_ + s_.interval);
+    if (cycle_mode_ != ControlMode::Sweep) return due;
+    const Millis dwell = plan_.dwell();
+    if (!plan_.on_captured()) return now;
+    if (arrived_at_) due = std::max(due, *arrived_at_ + dwell);
+    arrived_at_.reset();
+    return due;
 }
 
 // Schedules the next cycle after one finished or timed out.
-void CaptureCycle::end_cycle(TimePoint now) {
+void CaptureCycle::end_cycle(TimePoint now, std::optional<TimePoint> due) {
     phase_ = Phase::Waiting;
     samples_.clear();
+    legs_.clear();
     if (run_next_at_once_) {
         run_next_at_once_ = false;
         next_start_ = now;
     } else if (mode_ == ControlMode::Pause) {
         next_start_.reset();
     } else {
-        next_start_ = std::max(now, cycle_started_ + s_.interval);
+        next_start_ = due.value_or(std::max(now, cycle_started_ + s_.interval));
     }
 }
 

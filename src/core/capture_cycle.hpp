@@ -7,6 +7,12 @@
 //                                  |  stop_timeout                                       ^
 //                                  +--------------------- aborted ------------------------+
 //
+// In sweep mode the SweepPlan says where each cycle stops (`p`, or `kd<h>` of the next
+// configured heading, dwell and captures per heading); on a limited mount a move is sent
+// as several `kd` legs (core/sweep_plan_travel.hpp). A hold (set_hold: homing, a motor
+// fault) aborts the running cycle and starts none until released. resume_after returns
+// a pointed gimbal to the sweep.
+//
 // Stationary means: is_moving == stationary_is_moving, the last stable_samples
 // headings received after the stop request lie within heading_tolerance_deg
 // (circularly), and at least stop_delay_ms have passed since the stop request.
@@ -24,6 +30,8 @@
 
 #include "core/frame.hpp"
 #include "core/motor_command.hpp"
+#include "core/sweep_plan.hpp"
+#include "core/sweep_plan_travel.hpp"
 #include "core/telemetry.hpp"
 #include "core/time.hpp"
 
@@ -43,6 +51,9 @@ struct CycleSettings {
     int stable_samples = 3;
     Millis stop_delay{100};  ///< never trigger sooner after the stop request; min 100
     Millis stop_timeout{30000};
+    SweepPlanSettings plan;  ///< [sweep]: firmware `p`, or a list of headings
+    TravelSettings travel;   ///< [motion] travel: short way, or around the cable stop
+    Millis resume_after{0};  ///< back to the sweep this long after a point; 0 = never
 };
 
 namespace action {
@@ -59,11 +70,14 @@ struct CycleFinished {
 struct CycleAborted {
     std::uint64_t cycle;
     std::string reason;
+    bool stop_timeout = false;  ///< the gimbal was not stationary within stop_timeout
 };
+/// resume_after expired: the machine is back in sweep mode.
+struct ResumedSweep {};
 }  // namespace action
 
-using CaptureAction =
-    std::variant<action::SendCommand, action::Trigger, action::CycleFinished, action::CycleAborted>;
+using CaptureAction = std::variant<action::SendCommand, action::Trigger, action::CycleFinished,
+                                   action::CycleAborted, action::ResumedSweep>;
 using Actions = std::vector<CaptureAction>;
 
 class CaptureCycle {
@@ -91,10 +105,20 @@ class CaptureCycle {
     /// right after the running one otherwise), in any mode. In pause mode no motor
     /// command is sent: the cycle waits for stationary where the gimbal stands.
     Actions capture_now(TimePoint now);
+    /// Hold (true): abort the running cycle with `reason` and start none; the mode and
+    /// the plan are kept. Release (false): the next cycle starts at once (unless paused).
+    Actions set_hold(bool held, const std::string& reason, TimePoint now);
 
     Phase phase() const { return phase_; }
     ControlMode mode() const { return mode_; }
     std::optional<double> target() const { return target_; }
+    /// Where the gimbal is being sent: the point target, the plan's heading in a headings
+    /// sweep, nullopt for a firmware sweep or pause.
+    std::optional<double> goal() const;
+    bool held() const { return held_; }
+    /// When resume_after returns the gimbal to the sweep; nullopt when it will not.
+    std::optional<TimePoint> resume_at() const { return resume_at_; }
+    const SweepPlan& plan() const { return plan_; }
     std::uint64_t cycle() const { return cycle_; }
     const std::optional<MotorTelemetry>& last_telemetry() const { return last_; }
     /// The settings in force (stop_delay raised to the 100 ms minimum).
@@ -102,12 +126,18 @@ class CaptureCycle {
 
   private:
     void advance(TimePoint now, Actions& out);
+    void change_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now,
+                     Actions& out);
+    bool resume_due(TimePoint now) const;
+    void send_first_leg(double goal, Actions& out);
+    bool next_leg(TimePoint now, Actions& out);
     bool try_start(TimePoint now, Actions& out);
     bool check_stop(TimePoint now, Actions& out);
     bool fire_due_trigger(TimePoint now, Actions& out);
     void begin_cycle(TimePoint now, Actions& out);
-    void end_cycle(TimePoint now);
-    void abort_cycle(std::string reason, Actions& out);
+    void end_cycle(TimePoint now, std::optional<TimePoint> due = std::nullopt);
+    TimePoint due_after_capture(TimePoint now);
+    void abort_cycle(std::string reason, Actions& out, bool stop_timeout = false);
     bool can_start() const;
     bool stationary() const;
     std::string timeout_reason() const;
@@ -127,6 +157,13 @@ class CaptureCycle {
     int next_trigger_index_ = 0;
     TimePoint next_trigger_at_{};
     bool run_next_at_once_ = false;  // a change or capture arrived mid-cycle
+    SweepPlan plan_;
+    ControlMode cycle_mode_ = ControlMode::Pause;  // the mode the running cycle started in
+    std::uint64_t requests_ = 0;                   // stop requests sent (legs included)
+    std::deque<double> legs_;                      // kd targets still to send, front = current
+    bool held_ = false;
+    std::optional<TimePoint> resume_at_;
+    std::optional<TimePoint> arrived_at_;  // first rest at the current plan stop (dwell)
 };
 
 }  // namespace fg

@@ -205,5 +205,34 @@ TEST_F(LinkFixture, RetriesADeviceMissingAtStartUntilItAppears) {
     EXPECT_EQ(closes(rec_.states()), 1);
 }
 
+// /dev/serial/by-id style: the configured path is a stable link to whatever node the
+// adapter got. After an unplug the adapter comes back as another node and the by-id
+// link is re-pointed (udev does that); the link reopens the same configured path.
+TEST_F(LinkFixture, ByIdPathReopensAfterReEnumerationToAnotherNode) {
+    const fs::path by_id_dir = dir_.path() / "serial" / "by-id";
+    fs::create_directories(by_id_dir);
+    const fs::path by_id = by_id_dir / "usb-firegimbal_Motor_Controller_0001-if00";
+    auto sim = start_sim(dir_.path() / "ttyACM0", "sim1.log");
+    fs::create_symlink("../../ttyACM0", by_id);  // relative, as udev makes them
+    open_link(by_id.string());
+    ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return l.size() >= 5; }));
+
+    sim.signal(SIGKILL);
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) >= 1; }));
+    EXPECT_NE(rec_.states().at(1).second.find(by_id.string()), std::string::npos)
+        << rec_.states().at(1).second;
+    fs::remove(by_id);
+    auto sim2 = start_sim(dir_.path() / "ttyACM1", "sim2.log");  // a new node
+    fs::create_symlink("../../ttyACM1", by_id);
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 2; }));
+    on_io([this] { link_->send("kd45"); });
+    ASSERT_TRUE(rec_.wait([](const Lines& lines, const States&) {
+        if (lines.empty()) return false;
+        const auto t = parse_telemetry(lines.back());
+        return std::holds_alternative<MotorTelemetry>(t) && std::get<MotorTelemetry>(t).hdg == 45.0;
+    }));
+    EXPECT_NE(test::read_file(dir_.path() / "sim2.log").find("command 'kd45'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fg

@@ -18,6 +18,7 @@
 #include <thread>
 #include <variant>
 
+#include "app/homing.hpp"
 #include "core/telemetry_codec.hpp"
 #include "io/serial_link.hpp"
 #include "tests/support/process.hpp"
@@ -243,6 +244,96 @@ TEST(FiregimbalSim, HelpListsTheFlagsAndExitsZero) {
     for (const char* flag : {"--link", "--telemetry-hz", "--slew", "--accel", "--settle-ms",
                              "--step", "--stationary-is-moving", "--start-heading", "--version"})
         EXPECT_NE(help.find(flag), std::string::npos) << flag;
+}
+
+// The daemon's Homing over the real serial link: the simulator receives r, e, q, then
+// nothing for the configured wait, then y, ud56, in that order.
+TEST_F(SimFixture, HomingSequenceArrivesInOrderWithTheWait) {
+    make_sim(1);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));  // the link is open
+    std::mutex m;
+    std::vector<std::pair<std::string, Clock::time_point>> seen;
+    on_io([&] {
+        sim_->set_on_command([&](const std::string& c) {
+            std::lock_guard lk(m);
+            seen.emplace_back(c, Clock::now());
+            rec_.add(rec_.commands, c);
+        });
+    });
+    std::unique_ptr<Homing> homing;
+    std::vector<Clock::time_point> sent_at;
+    std::promise<void> done;
+    on_io([&] {
+        homing = std::make_unique<Homing>(io_, 400ms, [&, this](const std::string& l) {
+            sent_at.push_back(Clock::now());  // io thread; read after done
+            link_->send(l);
+        });
+        homing->start([&] { done.set_value(); });
+        EXPECT_TRUE(homing->active());
+        EXPECT_EQ(homing->progress().step, "q");  // r, e, q sent; now waiting
+        EXPECT_TRUE(homing->progress().wait_until.has_value());
+    });
+    ASSERT_EQ(done.get_future().wait_for(kTimeout), std::future_status::ready);
+    ASSERT_TRUE(rec_.wait([&] { return rec_.commands.size() >= 5; }));
+    std::lock_guard lk(m);
+    std::vector<std::string> lines;
+    for (const auto& [line, t] : seen)
+        lines.push_back(line);
+    EXPECT_EQ(lines, (std::vector<std::string>{"r", "e", "q", "y", "ud56"}));
+    ASSERT_EQ(sent_at.size(), 5u);
+    EXPECT_GE(sent_at[3] - sent_at[2], 400ms);  // the daemon waited the full time
+    // What the simulator saw: the same gap, give or take the pty's delivery latency.
+    const auto gap = seen[3].second - seen[2].second;
+    EXPECT_GE(gap, 350ms);
+    EXPECT_LT(gap, 2s);
+    EXPECT_LT(seen[2].second - seen[0].second, 300ms);  // no wait before q
+    on_io([&] {
+        EXPECT_FALSE(homing->active());
+        EXPECT_EQ(homing->progress().result, "done");
+        homing.reset();
+    });
+}
+
+// Fault injection: a stall freezes the axis and raises sgt_stat, deviation raises
+// deviation_warn, silence stops the lines; an unknown control line changes nothing.
+TEST_F(SimFixture, InjectedFaultsShowInTheTelemetry) {
+    make_sim(1);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));
+    auto last = [&] { return parsed(rec_.snapshot(rec_.lines).back()); };
+    on_io([&] {
+        EXPECT_FALSE(sim_->control("stall on"));
+        link_->send("kd90");
+    });
+    const auto n = rec_.snapshot(rec_.lines).size();
+    ASSERT_TRUE(rec_.wait([&] { return rec_.lines.size() >= n + 20; }));
+    auto t = last();
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->sgt_stat, 1);
+    EXPECT_EQ(t->hdg, 0.0);      // stalled: never moved
+    EXPECT_EQ(t->is_moving, 0);  // and says it is still trying
+    on_io([&] {
+        EXPECT_FALSE(sim_->control("stall off"));
+        EXPECT_FALSE(sim_->control("deviation on"));
+        const auto err = sim_->control("wobble on");
+        ASSERT_TRUE(err);
+        EXPECT_NE(err->find("wobble on"), std::string::npos);
+        EXPECT_NE(err->find("allowed"), std::string::npos);
+    });
+    ASSERT_TRUE(rec_.wait([&] {
+        const auto x = parsed(rec_.lines.back());
+        return x && x->hdg == 90.0 && x->deviation_warn == 1 && x->sgt_stat == 0;
+    }));
+    on_io([&] { EXPECT_FALSE(sim_->control("silence on")); });
+    const auto sent = sim_->telemetry_sent();
+    std::this_thread::sleep_for(200ms);  // proving an absence: nothing to wait on
+    EXPECT_LE(sim_->telemetry_sent(), sent + 1);
+    on_io([&] { EXPECT_FALSE(sim_->control("clear")); });
+    ASSERT_TRUE(rec_.wait([&] {
+        const auto x = parsed(rec_.lines.back());
+        return x && x->deviation_warn == 0 && rec_.lines.size() > n + 40;
+    }));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fg {
@@ -237,6 +238,77 @@ TEST(WrapHeading, StaysInRange) {
     EXPECT_DOUBLE_EQ(shortest_delta(350.0, 10.0), 20.0);
     EXPECT_DOUBLE_EQ(shortest_delta(10.0, 350.0), -20.0);
     EXPECT_DOUBLE_EQ(shortest_delta(0.0, 180.0), 180.0);
+}
+
+TEST(MotorModel, LimitedTravelGoesTheLongWayAroundTheCableStop) {
+    MotorModel cont(physics(), 1, 350.0, t0);
+    cont.command("kd10", t0);
+    cont.advance(t0 + 100ms);
+    const double h_cont = cont.heading(t0 + 100ms);
+    EXPECT_TRUE(h_cont > 350.0 || h_cont < 10.0) << h_cont;  // through north
+
+    MotorModel lim(physics(), 1, 350.0, t0);
+    lim.set_travel(TravelSettings{Travel::Limited, 0.0, 0.0});
+    lim.command("kd10", t0);
+    TimePoint t = t0;
+    while (lim.stepping() && t - t0 < 60s) {
+        t += 10ms;
+        lim.advance(t);
+        EXPECT_FALSE(lim.heading(t) > 350.5 || (lim.heading(t) < 9.5 && lim.stepping()))
+            << "crossed the stop at " << lim.heading(t);
+    }
+    EXPECT_DOUBLE_EQ(lim.heading(t + 1s), 10.0);
+}
+
+TEST(MotorModel, LimitedTravelPPastTheLimitReturnsToTheStart) {
+    Config::Sim p = physics();
+    p.step_deg = 40.0;
+    MotorModel m(p, 1, 80.0, t0);
+    m.set_travel(TravelSettings{Travel::Limited, 0.0, 100.0});
+    m.command("p", t0);  // 120 is beyond 100: back to 0
+    EXPECT_DOUBLE_EQ(m.target(), 0.0);
+}
+
+TEST(MotorModel, AStallFreezesTheAxisAndFlagsSgtStat) {
+    MotorModel m(physics(), 1, 0.0, t0);
+    SimFaults f;
+    f.stall = true;
+    m.set_faults(f, t0);
+    m.command("kd90", t0);
+    m.advance(t0 + 2s);
+    EXPECT_DOUBLE_EQ(m.heading(t0 + 2s), 0.0);
+    const MotorTelemetry stalled = m.telemetry(t0 + 2s);
+    EXPECT_EQ(stalled.sgt_stat, 1);
+    EXPECT_EQ(stalled.is_moving, 0);  // a move is pending
+    f = SimFaults{};
+    f.deviation = true;
+    f.xerr_offset = 700;
+    m.set_faults(f, t0 + 2s);
+    const TimePoint end = run_until_stopped(m, t0 + 2s) + 1s;
+    m.advance(end);
+    EXPECT_DOUBLE_EQ(m.heading(end), 90.0);
+    EXPECT_EQ(m.telemetry(end).deviation_warn, 1);
+    EXPECT_EQ(m.telemetry(end).Xerr, 700);
+    EXPECT_EQ(m.telemetry(end).sgt_stat, 0);
+}
+
+TEST(SimFaults, ControlLinesSetAndClearFaultsAndBadOnesChangeNothing) {
+    SimFaults f;
+    EXPECT_FALSE(apply_fault_line("stall on", f));
+    EXPECT_FALSE(apply_fault_line("xerr -40\r", f));
+    EXPECT_FALSE(apply_fault_line("temp 70.5", f));
+    EXPECT_TRUE(f.stall);
+    EXPECT_EQ(f.xerr_offset, -40);
+    EXPECT_EQ(f.temp_c, 70.5);
+    const SimFaults before = f;
+    for (const char* bad : {"stall maybe", "xerr 1.5", "explode", "temp hot"}) {
+        const auto err = apply_fault_line(bad, f);
+        ASSERT_TRUE(err) << bad;
+        EXPECT_NE(err->find(bad), std::string::npos) << *err;
+        EXPECT_EQ(f, before);
+    }
+    EXPECT_FALSE(apply_fault_line("clear", f));
+    EXPECT_EQ(f, SimFaults{});
 }
 
 }  // namespace

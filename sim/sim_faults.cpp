@@ -1,0 +1,73 @@
+#include "sim/sim_faults.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace fg {
+namespace {
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
+        s.remove_suffix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    return s;
+}
+
+std::optional<bool> on_off(std::string_view v) {
+    if (v == "on" || v == "1") return true;
+    if (v == "off" || v == "0") return false;
+    return std::nullopt;
+}
+
+template <typename T>
+std::optional<T> number(std::string_view v) {
+    T x{};
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (ec != std::errc{} || end != v.data() + v.size()) return std::nullopt;
+    return x;
+}
+
+constexpr const char* kAllowed =
+    "allowed: stall on|off, deviation on|off, xerr N, silence on|off, temp C|off, clear";
+
+}  // namespace
+
+std::optional<std::string> apply_fault_line(std::string_view raw, SimFaults& f) {
+    const std::string_view line = trim(raw);
+    const auto space = line.find(' ');
+    const std::string_view word = line.substr(0, space);
+    const std::string_view arg =
+        space == std::string_view::npos ? "" : trim(line.substr(space + 1));
+    const std::string bad = "sim control '" + std::string(line) + "' not understood; ";
+    if (word == "clear" && arg.empty()) {
+        f = SimFaults{};
+        return std::nullopt;
+    }
+    if (word == "stall" || word == "deviation" || word == "silence") {
+        const auto v = on_off(arg);
+        if (!v) return bad + kAllowed;
+        (word == "stall" ? f.stall : word == "deviation" ? f.deviation : f.silent) = *v;
+        return std::nullopt;
+    }
+    if (word == "xerr") {
+        const auto n = number<std::int64_t>(arg);
+        if (!n) return bad + kAllowed;
+        f.xerr_offset = *n;
+        return std::nullopt;
+    }
+    if (word == "temp") {
+        if (arg == "off") {
+            f.temp_c.reset();
+            return std::nullopt;
+        }
+        const auto c = number<double>(arg);
+        if (!c || !std::isfinite(*c)) return bad + kAllowed;
+        f.temp_c = *c;
+        return std::nullopt;
+    }
+    return bad + kAllowed;
+}
+
+}  // namespace fg
