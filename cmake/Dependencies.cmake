@@ -9,6 +9,19 @@ if(NOT FG_FUZZ_ONLY)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
     find_package(PahoMqttCpp REQUIRED)
     pkg_check_modules(JXL REQUIRED IMPORTED_TARGET libjxl libjxl_threads)
+    # Aravis 0.8 (GenICam cameras); its .pc also needs libusb-1.0-0-dev.
+    pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+    # --display: OpenCV highgui (Qt backend on Debian 12) for the window, X11 to check that
+    # a display can be opened before Qt would abort the process.
+    # The split libopencv-*-dev packages ship no CMake config or .pc file: find them by hand.
+    find_path(FG_OPENCV_INCLUDE_DIR opencv2/highgui.hpp PATH_SUFFIXES opencv4 REQUIRED)
+    add_library(fg_opencv INTERFACE)
+    target_include_directories(fg_opencv SYSTEM INTERFACE ${FG_OPENCV_INCLUDE_DIR})
+    foreach(module core imgproc highgui)
+        find_library(FG_OPENCV_${module} opencv_${module} REQUIRED)
+        target_link_libraries(fg_opencv INTERFACE ${FG_OPENCV_${module}})
+    endforeach()
+    pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
     find_package(GTest REQUIRED)
     find_package(benchmark REQUIRED)
 endif()

@@ -13,7 +13,8 @@ libaravis-dev aravis-tools libusb-1.0-0-dev
 libinih-dev nlohmann-json3-dev libspdlog-dev
 libgtest-dev libgmock-dev libbenchmark-dev
 mosquitto mosquitto-clients
-iproute2 procps util-linux
+iproute2 procps util-linux openssl
+libopencv-core-dev libopencv-imgproc-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils
 "
 
 missing=""

@@ -4,6 +4,10 @@ list(FILTER FG_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(fg_app STATIC ${FG_APP_SOURCES})
 target_include_directories(fg_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_app PUBLIC fg_io Boost::program_options)
+# --display (app/display.*) and --demo's asset search (app/demo_asset.*).
+target_link_libraries(fg_app PRIVATE fg_opencv PkgConfig::X11)
+target_compile_definitions(fg_app PRIVATE FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+install(FILES ${PROJECT_SOURCE_DIR}/assets/test_smoke.jxl DESTINATION share/firegimbal)
 
 add_executable(firegimbal main.cpp)
 target_link_libraries(firegimbal PRIVATE fg_app)

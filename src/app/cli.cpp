@@ -21,6 +21,8 @@ po::options_description describe(CliOptions& o) {
          "override a key: SECTION.KEY=VALUE (repeatable, wins over the file)")                   //
         ("init", po::bool_switch(&o.init), "run the endstop-finding sequence before capturing")  //
         ("demo", po::bool_switch(&o.demo), "write the bundled test image instead of encoding")   //
+        ("display", po::bool_switch(&o.display),
+         "show each saved frame in a window (X11; see docs/demo-and-display.md)")  //
         ("sim", po::bool_switch(&o.sim),
          "simulated motor controller in process, simulated cameras where no backend is set")  //
         ("check-config", po::bool_switch(&o.check_config),

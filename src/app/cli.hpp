@@ -13,6 +13,7 @@ struct CliOptions {
     std::vector<std::string> overrides;  ///< --set SECTION.KEY=VALUE, in order
     bool init = false;                   ///< --init: homing sequence first
     bool demo = false;                   ///< --demo: write the bundled image
+    bool display = false;                ///< --display: show saved frames in a window
     bool sim = false;                    ///< --sim: simulated tower in process
     bool check_config = false;           ///< --check-config: validate and exit
     std::string log_level = "info";      ///< --log-level

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/control_message.hpp"
+#include "core/sweep_plan_config.hpp"
 #include "core/telemetry_codec.hpp"
 #include "io/camera/camera_factory.hpp"
 
@@ -31,12 +32,16 @@ CycleSettings cycle_settings(const Config& c) {
     s.stable_samples = c.motion.stable_samples;
     s.stop_delay = milliseconds(c.motion.stop_delay_ms);
     s.stop_timeout = ms_from_s(c.motion.stop_timeout_s);
+    s.plan = sweep_plan_settings(c);
+    s.travel = travel_settings(c);
+    s.resume_after = ms_from_s(c.sweep.resume_after_s);
     return s;
 }
 
 // CaptureCycle refuses inconsistent timing (e.g. a stop timeout not longer
 // than the stop delay); at start-up that is a configuration error.
 CycleSettings checked_cycle_settings(const Config& c) {
+    if (auto problem = sweep_config_problem(c)) throw ConfigError(*problem);
     const CycleSettings s = cycle_settings(c);
     try {
         CaptureCycle probe(s);
@@ -95,37 +100,55 @@ Daemon::Daemon(DaemonOptions options)
             [this](bool open, const std::string& r) { on_serial_state(open, r); }});
     auto send = [this](const std::string& line) { serial_->send(line); };
     capture_ = std::make_unique<CaptureDriver>(
-        io_, checked_cycle_settings(c),
+        io_, checked_cycle_settings(c), health_settings(c),
         CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
                              [this](std::uint64_t) { ++counters_.cycles_completed; },
                              [this](std::uint64_t cycle, const std::string& reason) {
                                  ++counters_.cycles_aborted;
                                  record_error("cycle " + std::to_string(cycle) + ": " + reason);
-                             }});
-    homing_ = std::make_unique<Homing>(io_, milliseconds(60000), send);
+                             },
+                             [this] { on_resumed_sweep(); },
+                             [this](const HealthEvent& e) { on_health(e); },
+                             [this] { run_homing(); }});
+    capture_->set_rehome_on_recovery(c.health.rehome_on_recovery);
+    homing_ = std::make_unique<Homing>(io_, ms_from_s(c.homing.wait_s), send);
+    homing_->set_on_progress([this] { publish_status(); });
     EncoderPoolSettings ps;
     ps.root = c.storage.root;
     ps.workers = worker_count(c.jxl.workers);
     ps.queue_depth = c.storage.queue_depth;
     ps.jxl = JxlSettings{c.jxl.distance, c.jxl.effort};
     if (opt_.demo) ps.demo_file = opt_.demo_file;
+    if (opt_.display) display_ = std::make_unique<FrameDisplay>();
+    // Threads: on_started runs on an encoder worker; offer() only shrinks the frame.
+    std::function<void(const Frame&)> on_started;
+    if (display_) on_started = [d = display_.get()](const Frame& f) { d->offer(f); };
     pool_ = std::make_unique<EncoderPool>(
         ps, EncoderPool::Handlers{
                 [this](const SavedFrame& s) { boost::asio::post(io_, [this, s] { on_saved(s); }); },
                 [this](const std::string& cam, const std::string& err) {
                     boost::asio::post(io_, [this, cam, err] { on_encode_failed(cam, err); });
                 },
-                nullptr});
+                on_started});
     broker_ = std::make_unique<BrokerSession>(
         io_, c,
-        BrokerSession::Hooks{
-            [this](const std::string& leaf, const std::string& p, bool r) {
-                on_control(leaf, p, r);
-            },
-            [this](bool up, const std::string& reason) { on_broker(up, reason); }});
+        BrokerSession::Hooks{[this](const std::string& leaf, const std::string& p, bool r) {
+                                 on_control(leaf, p, r);
+                             },
+                             [this](bool up, const std::string& reason) { on_broker(up, reason); },
+                             [this](const std::string& error) { record_error(error); }});
+    commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
+        [this](const OperatorCommand& cmd, const std::string& source) {
+            return execute(cmd, source);
+        },
+        [this](const std::string& ack) { broker_->publish_direct("CommandAck", ack, 1, false); }});
     control_code_ = c.capture.control_code;
     target_heading_ = c.capture.target_heading;
     build_cameras();
+    console_ = std::make_unique<Console>(
+        io_, stdio_,
+        Console::Hooks{[this](const OperatorCommand& cmd) { return execute(cmd, "console"); },
+                       [this] { return status(); }, [this] { shutdown(); }});
 }
 
 Daemon::~Daemon() = default;
@@ -171,15 +194,19 @@ void Daemon::start() {
             }});
     }
     arm_status_timer();
-    if (opt_.init) return run_homing();
+    console_->start();
+    if (opt_.init) run_homing();  // holds capture until the sequence is done
     begin_capture();
 }
 
 void Daemon::begin_capture() {
-    ControlMode mode = control_code_ == 1 ? ControlMode::Point : ControlMode::Sweep;
-    if (operator_paused_) mode = ControlMode::Pause;
-    capture_->start(mode, target_heading_);
+    capture_->start(wanted_mode(), target_heading_);
     publish_status();
+}
+
+ControlMode Daemon::wanted_mode() const {
+    if (operator_paused_) return ControlMode::Pause;
+    return control_code_ == 1 && !resumed_sweep_ ? ControlMode::Point : ControlMode::Sweep;
 }
 
 void Daemon::on_line(std::string_view line) {
@@ -243,6 +270,10 @@ void Daemon::on_saved(const SavedFrame& s) {
     e.bytes = s.bytes;
     e.width = s.width;
     e.height = s.height;
+    if (opt_.demo && opt_.demo_width > 0) {  // the file is the demo image, not the frame
+        e.width = opt_.demo_width;
+        e.height = opt_.demo_height;
+    }
     e.cycle = s.cycle;
     spdlog::debug("saved {} ({} bytes, heading {})", s.relative_path, s.bytes, e.heading);
     broker_->publish_event(e);
@@ -254,17 +285,30 @@ void Daemon::on_encode_failed(const std::string& camera, const std::string& erro
 }
 
 void Daemon::on_control(const std::string& leaf, const std::string& payload, bool retained) {
+    if (leaf == "Command") return commands_->on_message(payload, retained);
+    if (leaf != "ControlCode" && leaf != "TargetHDG") return;
+    // Desired state: the retained copy redelivered on every reconnect repeats
+    // what was already seen and must not undo a later Command.
+    const auto seen = last_control_payload_.find(leaf);
+    if (retained && seen != last_control_payload_.end() && seen->second == payload) return;
+    last_control_payload_[leaf] = payload;
     if (leaf == "ControlCode") {
         const auto parsed = parse_control_code(payload);
         if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
         if (std::get<int>(parsed) == control_code_) return;  // retained redelivery: desired state
         control_code_ = std::get<int>(parsed);
         operator_paused_ = false;
+        resumed_sweep_ = false;
     } else if (leaf == "TargetHDG") {
         const auto parsed = parse_target_heading(payload);
         if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
         if (target_heading_ == std::get<double>(parsed)) return;
+        const TravelSettings travel = travel_settings(opt_.config);
+        if (auto why = unreachable_reason(std::get<double>(parsed), travel)) {
+            return record_error("TargetHDG '" + payload + "' refused: " + *why);
+        }
         target_heading_ = std::get<double>(parsed);
+        resumed_sweep_ = false;
     } else {
         return;
     }
@@ -272,11 +316,9 @@ void Daemon::on_control(const std::string& leaf, const std::string& payload, boo
     apply_control();
 }
 
+// During homing the mode is applied too: capture is held until the sequence ends.
 void Daemon::apply_control() {
-    if (paused_for_homing_) return;  // applied when homing ends
-    ControlMode mode = control_code_ == 1 ? ControlMode::Point : ControlMode::Sweep;
-    if (operator_paused_) mode = ControlMode::Pause;
-    capture_->set_mode(mode, target_heading_);
+    capture_->set_mode(wanted_mode(), target_heading_);
     publish_status();
 }
 
@@ -301,10 +343,12 @@ StatusReport Daemon::status() const {
     s.version = FG_VERSION;
     const CaptureCycle& cycle = capture_->cycle();
     s.mode = paused_for_homing_ ? "pause" : to_string(cycle.mode());
-    s.target_heading = cycle.mode() == ControlMode::Point ? cycle.target() : std::nullopt;
+    s.target_heading = cycle.goal();  // point target, or the headings plan's current stop
     s.telemetry = cycle.last_telemetry();
     s.serial_open = serial_open_;
     s.cameras_online = cameras_online_;
+    for (const auto& cam : cameras_)  // thread-safe snapshots of the camera threads' counters
+        s.camera_counters[cam->name()] = cam->counters();
     s.queue_depths = pool_->queue_depths();
     s.outbox_depth = broker_->outbox_depth();
     s.counters = counters_;
@@ -313,6 +357,9 @@ StatusReport Daemon::status() const {
     s.counters.events_dropped = broker_->events_dropped();
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
+    s.broker = broker_->broker_state();
+    s.outbox_bytes = broker_->outbox_bytes();
+    s.motion = motion_status();
     return s;
 }
 
@@ -336,6 +383,7 @@ void Daemon::shutdown() {
     shutting_down_ = true;
     capture_->stop();
     homing_->cancel();
+    console_->stop();
     status_timer_.cancel();
     for (auto& cam : cameras_)
         cam->stop();

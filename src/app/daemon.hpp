@@ -20,6 +20,9 @@
 
 #include "app/broker_session.hpp"
 #include "app/capture_driver.hpp"
+#include "app/command_handler.hpp"
+#include "app/console.hpp"
+#include "app/display.hpp"
 #include "app/homing.hpp"
 #include "app/sim_tower.hpp"
 #include "core/config.hpp"
@@ -37,7 +40,10 @@ struct DaemonOptions {
     bool sim = false;
     bool init = false;
     bool demo = false;
-    std::string demo_file;  ///< --demo: the image written instead of encoding
+    std::string demo_file;          ///< --demo: the image written instead of encoding
+    std::uint32_t demo_width = 0;   ///< --demo: demo_file's displayed size, sent in CamEvents
+    std::uint32_t demo_height = 0;  ///< (0: the frame's size)
+    bool display = false;           ///< --display: a window shows each saved frame
 };
 
 class Daemon {
@@ -50,6 +56,8 @@ class Daemon {
     /// Carries out an operator command from any source (MQTT, console);
     /// control thread only. `source` names it in the log ("mqtt", "console").
     CommandResult execute(const OperatorCommand& command, const std::string& source);
+    /// The Status report as published (also the console's `status`); control thread only.
+    StatusReport status() const;
 
   private:
     void build_cameras();
@@ -71,13 +79,17 @@ class Daemon {
     CommandResult run_command(const op::Init& c);
     CommandResult run_command(const op::Raw& c);
     void run_homing();
+    ControlMode wanted_mode() const;
+    void on_resumed_sweep();
+    void on_health(const HealthEvent& e);
+    MotionStatus motion_status() const;
     void on_broker(bool connected, const std::string& reason);
     void record_error(const std::string& message);
-    StatusReport status() const;
     void publish_status();
     void arm_status_timer();
     void shutdown();
 
+    ConsoleStdio stdio_ = Console::probe_stdio();  ///< first: before anything opens a file
     DaemonOptions opt_;
     boost::asio::io_context io_;
     boost::asio::signal_set signals_;
@@ -91,13 +103,20 @@ class Daemon {
     std::unique_ptr<Homing> homing_;
     std::vector<std::unique_ptr<Camera>> cameras_;
     std::map<std::string, bool> cameras_online_;
+    std::unique_ptr<FrameDisplay> display_;  // --display; before pool_: outlives its workers
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
+    std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic
+    std::unique_ptr<Console> console_;          ///< stdin commands, when stdin is a tty/pipe
 
     int control_code_ = 0;
     std::optional<double> target_heading_;
+    // The last ControlCode / TargetHDG payload seen on each topic: a retained
+    // redelivery of it (every reconnect) is the same standing order, not news.
+    std::map<std::string, std::string> last_control_payload_;
     bool paused_for_homing_ = false;
     bool operator_paused_ = false;  ///< `pause` until the next point/sweep/ControlCode change
+    bool resumed_sweep_ = false;    ///< resume_after returned a pointed gimbal to the sweep
     bool serial_open_ = false;
     std::string serial_device_;
     Counters counters_;

@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "app/daemon.hpp"
+#include "core/sweep_plan_config.hpp"
+#include "core/sweep_plan_travel.hpp"
 
 namespace fg {
 
@@ -36,9 +38,13 @@ CommandResult Daemon::execute(const OperatorCommand& command, const std::string&
 
 CommandResult Daemon::run_command(const op::Point& c) {
     if (auto r = check_heading(c.heading_deg); !r.ok) return r;
+    if (auto why = unreachable_reason(c.heading_deg, travel_settings(opt_.config))) {
+        return CommandResult::failure(*why);
+    }
     control_code_ = 1;
     target_heading_ = c.heading_deg;
     operator_paused_ = false;
+    resumed_sweep_ = false;
     apply_control();
     return CommandResult::success();
 }
@@ -46,6 +52,7 @@ CommandResult Daemon::run_command(const op::Point& c) {
 CommandResult Daemon::run_command(const op::Sweep&) {
     control_code_ = 0;
     operator_paused_ = false;
+    resumed_sweep_ = false;
     apply_control();
     return CommandResult::success();
 }
@@ -79,19 +86,18 @@ CommandResult Daemon::run_command(const op::Raw& c) {
     return CommandResult::success();
 }
 
-// No capture while the endstops are being found; the mode in force before
-// is restored when homing ends.
+// No capture while the endstops are being found: the capture driver holds the
+// cycle (mode and sweep plan kept) and releases it when homing ends.
 void Daemon::run_homing() {
+    if (homing_->active()) return;
     paused_for_homing_ = true;
-    capture_->set_mode(ControlMode::Pause, target_heading_);
+    capture_->set_homing_hold(true);
     homing_->start([this] {
         paused_for_homing_ = false;
-        if (!capture_->running()) {
-            begin_capture();
-        } else {
-            apply_control();
-        }
+        capture_->set_homing_hold(false);
+        publish_status();
     });
+    publish_status();
 }
 
 }  // namespace fg

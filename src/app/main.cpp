@@ -8,8 +8,10 @@
 #include "app/cli.hpp"
 #include "app/config_file.hpp"
 #include "app/daemon.hpp"
+#include "app/demo_asset.hpp"
 #include "app/logging.hpp"
 #include "core/config_parser.hpp"
+#include "core/sweep_plan_config.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
@@ -44,6 +46,15 @@ int main(int argc, char** argv) {
     }
     try {
         fg::DaemonOptions opt{load(cli), cli.sim, cli.init, cli.demo, {}};
+        opt.display = cli.display;
+        if (cli.demo) {  // a missing bundled image fails start-up (docs/demo-and-display.md)
+            const fg::DemoAsset asset = fg::find_demo_asset();
+            opt.demo_file = asset.path.string();
+            opt.demo_width = asset.width;
+            opt.demo_height = asset.height;
+        }
+        // Rules that span several keys (a sweep stop beyond the cable limit, ...).
+        if (auto problem = fg::sweep_config_problem(opt.config)) throw fg::ConfigError(*problem);
         if (cli.check_config) {
             std::cout << "configuration OK\n";
             return 0;

@@ -10,10 +10,14 @@
 #include <vector>
 
 #include "core/frame.hpp"
+#include "core/sweep_plan_types.hpp"
 
 namespace fg {
 
 enum class CameraBackend { Sim, Aravis };
+
+/// A camera's automatic exposure or gain (GenICam ExposureAuto / GainAuto).
+enum class CameraAuto { Off, Once, Continuous };
 
 struct CameraConfig {
     std::string name;                      ///< from [camera.NAME]: RGB, ACR, NIR, ...
@@ -23,6 +27,22 @@ struct CameraConfig {
     Rotation rotate = Rotation::Ccw90;              ///< rotate = ccw90|none
     std::uint32_t width = 1280;                     ///< width, px [16, 8192], 1280
     std::uint32_t height = 1024;                    ///< height, px [16, 8192], 1024
+    // Aravis cameras only (docs/cameras.md); the sim backend ignores these.
+    /// pixel_format as written to the camera: Mono8, RGB8 or BayerRG8|GR8|GB8|BG8 (Bayer is
+    /// converted to RGB8 before encoding); empty = the same as pixel_format.
+    std::string sensor_format = {};
+    std::uint32_t offset_x = 0;                  ///< offset_x, px [0, 8192], 0: region's left edge
+    std::uint32_t offset_y = 0;                  ///< offset_y, px [0, 8192], 0: region's top edge
+    double exposure_us = 10000.0;                ///< exposure_us, us [1, 1e7], 10000
+    CameraAuto exposure_auto = CameraAuto::Off;  ///< exposure_auto = off|once|continuous, off
+    double gain = 0.0;                           ///< gain, camera units [0, 1000], 0
+    CameraAuto gain_auto = CameraAuto::Off;      ///< gain_auto = off|once|continuous, off
+    std::uint32_t packet_size = 1500;  ///< packet_size, bytes [576, 16384], 1500 (GigE only)
+    int stream_buffers = 8;            ///< stream_buffers, buffers [2, 64], 8
+    int frame_timeout_ms = 1000;       ///< frame_timeout_ms, ms [20, 60000], 1000
+    int frame_retries = 2;       ///< frame_retries, [0, 10], 2: re-triggers of a bad kept frame
+    bool discovery = false;      ///< discovery = true|false, false: allow id lookup by discovery
+    double reopen_max_s = 10.0;  ///< reopen_max_s, s [0.1, 600], 10: reopen backoff cap
 };
 
 struct Config {
@@ -37,12 +57,49 @@ struct Config {
     } serial;
 
     struct Motion {
-        int stationary_is_moving = 1;  ///< [motion] stationary_is_moving: is_moving value meaning still, 0|1
+        int stationary_is_moving =
+            1;  ///< [motion] stationary_is_moving: is_moving value meaning still, 0|1
         double heading_tolerance_deg = 0.2;  ///< [motion] heading_tolerance_deg: [0, 10], 0.2
         int stable_samples = 3;              ///< [motion] stable_samples: [1, 1000], 3
         int stop_delay_ms = 100;             ///< [motion] stop_delay_ms: [100, 60000], 100
         double stop_timeout_s = 30.0;        ///< [motion] stop_timeout_s: [0.5, 3600], 30
+        Travel travel = Travel::Continuous;  ///< [motion] travel: continuous|limited, continuous
+        double limit_min_deg = 0.0;  ///< [motion] limit_min_deg: limited arc start, deg [0, 360), 0
+        double limit_max_deg =
+            0.0;  ///< [motion] limit_max_deg: limited arc end (clockwise), deg [0, 360), 0
     } motion;
+
+    /// The automatic sweep (docs/operations.md).
+    struct Sweep {
+        SweepKind plan = SweepKind::Firmware;  ///< [sweep] plan: firmware|headings, firmware
+        std::vector<SweepStop>
+            headings;            ///< [sweep] headings: "H[:DWELL_S[:CAPTURES]], ...", empty
+        double start_deg = 0.0;  ///< [sweep] start_deg: first stepped heading, deg [0, 360), 0
+        double step_deg =
+            30.0;              ///< [sweep] step_deg: between stepped headings, deg [-360, 360], 30
+        int count = 0;         ///< [sweep] count: stepped headings [0, 3600], 0 = use headings
+        double dwell_s = 0.0;  ///< [sweep] dwell_s: least time at each stop, s [0, 86400], 0
+        int captures = 1;      ///< [sweep] captures: cycles at each stop [1, 100], 1
+        double resume_after_s = 0.0;  ///< [sweep] resume_after_s: back to the sweep after a point,
+                                      ///< s [0, 604800], 0 = never
+    } sweep;
+
+    struct Homing {
+        double wait_s = 60.0;  ///< [homing] wait_s: wait between q and y, s [0, 3600], 60
+    } homing;
+
+    /// Motor controller faults and warnings (core/motor_health.hpp).
+    struct Health {
+        double telemetry_stale_s = 2.0;  ///< [health] telemetry_stale_s: s [0.1, 3600], 2
+        long long xerr_max =
+            500;  ///< [health] xerr_max: |Xerr| fault threshold, counts [0, 1e9], 500
+        int clear_samples =
+            5;  ///< [health] clear_samples: good lines to clear a fault [1, 1000], 5
+        bool rehome_on_recovery = false;  ///< [health] rehome_on_recovery: true|false, false
+        double temp_max_c = 60.0;         ///< [health] temp_max_c: warning above, C [-50, 150], 60
+        double humid_max_pct = 90.0;      ///< [health] humid_max_pct: warning above, % [0, 100], 90
+        long long fan_max_pwm = 255;  ///< [health] fan_max_pwm: warning at or above [0, 1e6], 255
+    } health;
 
     struct Capture {
         double interval_s = 10.0;      ///< [capture] interval_s: [0, 86400], 10; 0 = back to back
@@ -65,23 +122,31 @@ struct Config {
 
     struct Mqtt {
         std::vector<std::string> uris = {"tcp://127.0.0.1:1883"};  ///< [mqtt] uri: comma list
-        std::string client_id;      ///< [mqtt] client_id: default "firegimbal-<tower>"
-        std::string username;       ///< [mqtt] username
-        std::string password_file;  ///< [mqtt] password_file: first line is the password
-        std::string ca_file;        ///< [mqtt] ca_file: PEM, for ssl://
-        int keepalive_s = 30;       ///< [mqtt] keepalive_s: [5, 3600], 30
-        double reconnect_max_s = 30.0;   ///< [mqtt] reconnect_max_s: [1, 3600], 30
+        std::string client_id;            ///< [mqtt] client_id: default "firegimbal-<tower>"
+        std::string username;             ///< [mqtt] username
+        std::string password_file;        ///< [mqtt] password_file: first line is the password
+        std::string ca_file;              ///< [mqtt] ca_file: PEM, for ssl://
+        int keepalive_s = 30;             ///< [mqtt] keepalive_s: [5, 3600], 30
+        double reconnect_max_s = 30.0;    ///< [mqtt] reconnect_max_s: [1, 3600], 30
         double status_interval_s = 30.0;  ///< [mqtt] status_interval_s: [1, 86400], 30
         int outbox_max = 10000;  ///< [mqtt] outbox_max: CamEvents held while offline [1, 1000000]
+        /// [mqtt] outbox_max_bytes: bytes of CamEvent JSON held, [1024, 1e9], 16 MiB
+        long long outbox_max_bytes = 16LL * 1024 * 1024;
+        std::string outbox_dir;  ///< [mqtt] outbox_dir: path; empty = "<storage root>/.outbox"
+        int version = 4;         ///< [mqtt] version: "3.1.1" (4) or "5" (5), 3.1.1
+        double reconnect_min_s = 0.5;  ///< [mqtt] reconnect_min_s: [0.1, 3600], 0.5
+        std::string cert_file;         ///< [mqtt] cert_file: PEM client certificate, optional
+        std::string key_file;          ///< [mqtt] key_file: PEM client key; empty = in cert_file
+        bool verify_hostname = true;   ///< [mqtt] verify_hostname: true|false, true
     } mqtt;
 
     /// The simulated tower (--sim, firegimbal-sim, backend = sim).
     struct Sim {
-        double slew_deg_s = 60.0;         ///< [sim] slew_deg_s: (0, 720], 60
-        double accel_deg_s2 = 120.0;      ///< [sim] accel_deg_s2: (0, 10000], 120
-        int settle_ms = 200;              ///< [sim] settle_ms: [0, 10000], 200
-        double step_deg = 30.0;           ///< [sim] step_deg: `p` advance (0, 360], 30
-        double telemetry_hz = 20.0;       ///< [sim] telemetry_hz: [1, 1000], 20
+        double slew_deg_s = 60.0;          ///< [sim] slew_deg_s: (0, 720], 60
+        double accel_deg_s2 = 120.0;       ///< [sim] accel_deg_s2: (0, 10000], 120
+        int settle_ms = 200;               ///< [sim] settle_ms: [0, 10000], 200
+        double step_deg = 30.0;            ///< [sim] step_deg: `p` advance (0, 360], 30
+        double telemetry_hz = 20.0;        ///< [sim] telemetry_hz: [1, 1000], 20
         double smoke_bearing_deg = 123.4;  ///< [sim] smoke_bearing_deg: [0, 360), 123.4
         double fov_deg = 40.0;             ///< [sim] fov_deg: horizontal field of view (1, 180], 40
     } sim;
@@ -91,7 +156,7 @@ struct Config {
 
 /// A configuration error: names the key, the line and what is allowed (exit 78).
 class ConfigError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config_key_kinds.hpp"
+#include "core/sweep_plan.hpp"
 
 namespace fg::config {
 
@@ -46,6 +47,81 @@ std::vector<GlobalKey> tower_serial_motion_keys() {
         num_key<Config>({"motion", "stop_timeout_s", "s",
                          "a cycle whose gimbal is not stationary by then is aborted"},
                         {0.5, 3600}, FG_CFG(motion.stop_timeout_s)),
+        enum_key<Config>({"motion", "travel", "",
+                          "continuous (slip ring: short way round) or limited (cable stop)"},
+                         std::vector<std::pair<std::string, Travel>>{
+                             {"continuous", Travel::Continuous}, {"limited", Travel::Limited}},
+                         FG_CFG(motion.travel), "continuous"),
+        num_key<Config>(
+            {"motion", "limit_min_deg", "deg",
+             "limited travel: the reachable arc starts here (equal limits: stop there)"},
+            {0, 360, false, true}, FG_CFG(motion.limit_min_deg)),
+        num_key<Config>({"motion", "limit_max_deg", "deg",
+                         "limited travel: the reachable arc ends here, clockwise from limit_min"},
+                        {0, 360, false, true}, FG_CFG(motion.limit_max_deg)),
+    };
+}
+
+// [sweep] headings: "H[:DWELL_S[:CAPTURES]], ..." parsed by core/sweep_plan.
+GlobalKey sweep_headings_key() {
+    auto spec = make_spec<Config>(
+        {"sweep", "headings", "deg",
+         "headings plan: the stops in order, HEADING[:DWELL_S[:CAPTURES]]"},
+        "a list of HEADING[:DWELL_S[:CAPTURES]] separated by commas or blanks", "empty");
+    spec.set = [](Config& c, std::string_view v) -> std::optional<std::string> {
+        auto parsed = parse_sweep_stops(v);
+        if (auto* err = std::get_if<std::string>(&parsed)) return *err;
+        c.sweep.headings = std::get<std::vector<SweepStop>>(std::move(parsed));
+        return std::nullopt;
+    };
+    return spec;
+}
+
+std::vector<GlobalKey> sweep_homing_health_keys() {
+    return {
+        enum_key<Config>(
+            {"sweep", "plan", "",
+             "firmware (`p` advances the controller) or headings (the daemon sends kd)"},
+            std::vector<std::pair<std::string, SweepKind>>{{"firmware", SweepKind::Firmware},
+                                                           {"headings", SweepKind::Headings}},
+            FG_CFG(sweep.plan), "firmware"),
+        sweep_headings_key(),
+        num_key<Config>({"sweep", "start_deg", "deg", "first stepped heading (with count > 0)"},
+                        {0, 360, false, true}, FG_CFG(sweep.start_deg)),
+        num_key<Config>(
+            {"sweep", "step_deg", "deg", "between stepped headings; negative = counter-clockwise"},
+            {-360, 360}, FG_CFG(sweep.step_deg)),
+        int_key<Config>({"sweep", "count", "stops", "stepped headings; 0 = use the headings list"},
+                        0, 3600, FG_CFG(sweep.count)),
+        num_key<Config>({"sweep", "dwell_s", "s", "least time at each stop before moving on"},
+                        {0, 86400}, FG_CFG(sweep.dwell_s)),
+        int_key<Config>({"sweep", "captures", "cycles", "capture cycles at each stop"}, 1, 100,
+                        FG_CFG(sweep.captures)),
+        num_key<Config>({"sweep", "resume_after_s", "s",
+                         "back to the sweep this long after an operator pointed; 0 = never"},
+                        {0, 604800}, FG_CFG(sweep.resume_after_s)),
+        num_key<Config>({"homing", "wait_s", "s", "homing: the wait between `q` and `y`"},
+                        {0, 3600}, FG_CFG(homing.wait_s)),
+        num_key<Config>(
+            {"health", "telemetry_stale_s", "s", "no valid telemetry this long is a fault"},
+            {0.1, 3600}, FG_CFG(health.telemetry_stale_s)),
+        int_key<Config>(
+            {"health", "xerr_max", "counts", "a larger |Xerr| is a position-error fault"}, 0,
+            1000000000, FG_CFG(health.xerr_max)),
+        int_key<Config>({"health", "clear_samples", "lines",
+                         "good telemetry lines in a row that clear a fault"},
+                        1, 1000, FG_CFG(health.clear_samples)),
+        enum_key<Config>(
+            {"health", "rehome_on_recovery", "",
+             "run the homing sequence before capture resumes after a fault"},
+            std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
+            FG_CFG(health.rehome_on_recovery), "false"),
+        num_key<Config>({"health", "temp_max_c", "C", "temperature warning above this"}, {-50, 150},
+                        FG_CFG(health.temp_max_c)),
+        num_key<Config>({"health", "humid_max_pct", "%", "humidity warning above this"}, {0, 100},
+                        FG_CFG(health.humid_max_pct)),
+        int_key<Config>({"health", "fan_max_pwm", "", "fan warning at or above this duty"}, 0,
+                        1000000, FG_CFG(health.fan_max_pwm)),
     };
 }
 
@@ -103,6 +179,25 @@ std::vector<GlobalKey> mqtt_keys() {
         int_key<Config>({"mqtt", "outbox_max", "events",
                          "CamEvents held while the broker is unreachable; oldest dropped"},
                         1, 1000000, FG_CFG(mqtt.outbox_max)),
+        int_key<Config>({"mqtt", "outbox_max_bytes", "bytes",
+                         "CamEvent bytes held while the broker is unreachable; oldest dropped"},
+                        1024, 1000000000, FG_CFG(mqtt.outbox_max_bytes)),
+        text_key<Config>(
+            {"mqtt", "outbox_dir", "path", "durable outbox folder; empty = <storage root>/.outbox"},
+            false, FG_CFG(mqtt.outbox_dir), "<storage root>/.outbox"),
+        enum_key<Config>({"mqtt", "version", "", "MQTT protocol version"},
+                         std::vector<std::pair<std::string, int>>{{"3.1.1", 4}, {"5", 5}},
+                         FG_CFG(mqtt.version), "3.1.1"),
+        num_key<Config>({"mqtt", "reconnect_min_s", "s", "first wait between reconnect attempts"},
+                        {0.1, 3600}, FG_CFG(mqtt.reconnect_min_s)),
+        text_key<Config>({"mqtt", "cert_file", "path", "PEM client certificate for ssl://"}, false,
+                         FG_CFG(mqtt.cert_file)),
+        text_key<Config>({"mqtt", "key_file", "path", "PEM client key; empty = inside cert_file"},
+                         false, FG_CFG(mqtt.key_file)),
+        enum_key<Config>(
+            {"mqtt", "verify_hostname", "", "check the broker certificate's name"},
+            std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
+            FG_CFG(mqtt.verify_hostname), "true"),
     };
 }
 
@@ -127,16 +222,88 @@ std::vector<GlobalKey> sim_keys() {
 
 std::vector<GlobalKey> build_global_keys() {
     std::vector<GlobalKey> all;
-    for (auto part :
-         {tower_serial_motion_keys(), capture_storage_jxl_keys(), mqtt_keys(), sim_keys()})
+    for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
+                      sweep_homing_health_keys(), mqtt_keys(), sim_keys()})
         all.insert(all.end(), part.begin(), part.end());
     return all;
+}
+
+// pixel_format names what the camera sends; Bayer mosaics are converted to
+// RGB8 before encoding, so they set pixel_format = RGB8 and keep the word in
+// sensor_format (what the Aravis backend writes to the camera).
+CameraKey pixel_format_key(const std::string& s) {
+    const std::vector<std::string> words = {"Mono8",    "RGB8",     "BayerRG8",
+                                            "BayerGR8", "BayerGB8", "BayerBG8"};
+    auto spec = enum_key<CameraConfig>(
+        {s, "pixel_format", "",
+         "sensor pixel format; Bayer formats (aravis) are converted to RGB8 before encoding"},
+        std::vector<std::pair<std::string, PixelFormat>>{{"Mono8", PixelFormat::Mono8},
+                                                         {"RGB8", PixelFormat::RGB8}},
+        FG_CAM(pixel_format), "RGB8 for a camera named RGB, else Mono8");
+    spec.allowed = "one of Mono8, RGB8, BayerRG8, BayerGR8, BayerGB8, BayerBG8";
+    spec.set = [words, allowed = spec.allowed](CameraConfig& c,
+                                               std::string_view v) -> std::optional<std::string> {
+        for (const auto& w : words) {
+            if (!iequals(v, w)) continue;
+            c.pixel_format = w == "Mono8" ? PixelFormat::Mono8 : PixelFormat::RGB8;
+            c.sensor_format = w;
+            return std::nullopt;
+        }
+        return "must be " + allowed;
+    };
+    return spec;
+}
+
+std::vector<std::pair<std::string, CameraAuto>> auto_words() {
+    return {{"off", CameraAuto::Off},
+            {"once", CameraAuto::Once},
+            {"continuous", CameraAuto::Continuous}};
+}
+
+// The Aravis backend's keys (docs/cameras.md); the sim backend ignores them.
+std::vector<CameraKey> aravis_camera_keys(const std::string& s) {
+    return {
+        int_key<CameraConfig>({s, "offset_x", "px", "region's left edge on the sensor (aravis)"}, 0,
+                              8192, FG_CAM(offset_x)),
+        int_key<CameraConfig>({s, "offset_y", "px", "region's top edge on the sensor (aravis)"}, 0,
+                              8192, FG_CAM(offset_y)),
+        num_key<CameraConfig>(
+            {s, "exposure_us", "us", "fixed exposure time; used when exposure_auto = off (aravis)"},
+            {1, 1e7}, FG_CAM(exposure_us)),
+        enum_key<CameraConfig>({s, "exposure_auto", "", "camera's automatic exposure (aravis)"},
+                               auto_words(), FG_CAM(exposure_auto), "off"),
+        num_key<CameraConfig>(
+            {s, "gain", "", "fixed gain in the camera's units; used when gain_auto = off (aravis)"},
+            {0, 1000}, FG_CAM(gain)),
+        enum_key<CameraConfig>({s, "gain_auto", "", "camera's automatic gain (aravis)"},
+                               auto_words(), FG_CAM(gain_auto), "off"),
+        int_key<CameraConfig>(
+            {s, "packet_size", "bytes", "GigE Vision stream packet size, set explicitly (aravis)"},
+            576, 16384, FG_CAM(packet_size)),
+        int_key<CameraConfig>(
+            {s, "stream_buffers", "buffers", "frame buffers queued on the stream (aravis)"}, 2, 64,
+            FG_CAM(stream_buffers)),
+        int_key<CameraConfig>({s, "frame_timeout_ms", "ms",
+                               "a trigger with no frame by then is a counted error (aravis)"},
+                              20, 60000, FG_CAM(frame_timeout_ms)),
+        int_key<CameraConfig>(
+            {s, "frame_retries", "", "re-triggers of a missing or incomplete kept frame (aravis)"},
+            0, 10, FG_CAM(frame_retries)),
+        enum_key<CameraConfig>(
+            {s, "discovery", "",
+             "allow a device_id that is not an IPv4 address (network discovery) (aravis)"},
+            std::vector<std::pair<std::string, bool>>{{"false", false}, {"true", true}},
+            FG_CAM(discovery), "false"),
+        num_key<CameraConfig>(
+            {s, "reopen_max_s", "s", "longest wait between reopen attempts (aravis)"}, {0.1, 600},
+            FG_CAM(reopen_max_s)),
+    };
 }
 
 std::vector<CameraKey> build_camera_keys() {
     const std::string s = "camera.NAME";
     using B = std::optional<CameraBackend>;
-    return {
+    std::vector<CameraKey> keys = {
         enum_key<CameraConfig>({s, "backend", "", "sim or aravis; unset: sim under --sim"},
                                std::vector<std::pair<std::string, B>>{
                                    {"sim", CameraBackend::Sim}, {"aravis", CameraBackend::Aravis}},
@@ -145,10 +312,7 @@ std::vector<CameraKey> build_camera_keys() {
                                 "Aravis device id or camera address; required "
                                 "for backend = aravis"},
                                false, FG_CAM(device_id)),
-        enum_key<CameraConfig>({s, "pixel_format", "", "sensor pixel format"},
-                               std::vector<std::pair<std::string, PixelFormat>>{
-                                   {"Mono8", PixelFormat::Mono8}, {"RGB8", PixelFormat::RGB8}},
-                               FG_CAM(pixel_format), "RGB8 for a camera named RGB, else Mono8"),
+        pixel_format_key(s),
         enum_key<CameraConfig>({s, "rotate", "", "stored orientation: ccw90 = rotated 90 deg CCW"},
                                std::vector<std::pair<std::string, Rotation>>{
                                    {"ccw90", Rotation::Ccw90}, {"none", Rotation::None}},
@@ -159,6 +323,9 @@ std::vector<CameraKey> build_camera_keys() {
             {s, "height", "px", "image height (the sim backend renders this size)"}, 16, 8192,
             FG_CAM(height)),
     };
+    for (auto& k : aravis_camera_keys(s))
+        keys.push_back(std::move(k));
+    return keys;
 }
 
 #undef FG_CFG

@@ -14,13 +14,15 @@ enum class PixelFormat { Mono8, RGB8 };
 /// How the stored image is oriented relative to the sensor.
 enum class Rotation { Ccw90, None };
 
-inline int channels(PixelFormat f) { return f == PixelFormat::Mono8 ? 1 : 3; }
+inline int channels(PixelFormat f) {
+    return f == PixelFormat::Mono8 ? 1 : 3;
+}
 
 /// Why a camera was asked for a frame. Settle frames (keep == false) are dropped.
 struct TriggerTag {
     std::uint64_t cycle = 0;
-    int index = 0;      ///< 0-based position in the cycle's trigger sequence
-    bool keep = false;  ///< the last trigger of the cycle: the frame that is saved
+    int index = 0;             ///< 0-based position in the cycle's trigger sequence
+    bool keep = false;         ///< the last trigger of the cycle: the frame that is saved
     double heading_deg = 0.0;  ///< gimbal heading at trigger time
     UnixMs unix_ms = 0;        ///< wall clock at trigger time: the file's name
 };
@@ -29,8 +31,8 @@ struct TriggerTag {
 struct Frame {
     std::string camera;  ///< name in paths and CamEvents (RGB, ACR, NIR, ...)
     PixelFormat format = PixelFormat::Mono8;
-    std::uint32_t width = 0;   ///< sensor columns
-    std::uint32_t height = 0;  ///< sensor rows
+    std::uint32_t width = 0;           ///< sensor columns
+    std::uint32_t height = 0;          ///< sensor rows
     std::vector<std::uint8_t> pixels;  ///< rows top to bottom, tightly packed
     Rotation rotate = Rotation::Ccw90;
     TriggerTag tag;

@@ -45,6 +45,65 @@ Json counters_json(const Counters& c) {
     return j;
 }
 
+template <typename T>
+Json or_null(const std::optional<T>& v) {
+    return v ? Json(*v) : Json(nullptr);
+}
+
+Json broker_json(const BrokerState& b) {
+    Json j;
+    j["connected"] = b.connected;
+    j["uri"] = b.uri;
+    j["disconnected_since"] = or_null(b.disconnected_since);
+    j["last_error"] = b.last_error.empty() ? Json(nullptr) : Json(b.last_error);
+    j["last_error_at"] = or_null(b.last_error_at);
+    j["failed_connects"] = b.failed_connects;
+    j["reconnects"] = b.reconnects;
+    return j;
+}
+
+Json camera_counters_json(const std::map<std::string, CameraCounters>& m) {
+    Json all = Json::object();
+    for (const auto& [name, c] : m) {
+        Json j;
+        j["frames_delivered"] = c.frames_delivered;
+        j["settle_frames"] = c.settle_frames;
+        j["triggers_dropped"] = c.triggers_dropped;
+        j["frame_timeouts"] = c.frame_timeouts;
+        j["frames_incomplete"] = c.frames_incomplete;
+        j["frame_retries"] = c.frame_retries;
+        j["frames_failed"] = c.frames_failed;
+        j["reopens"] = c.reopens;
+        j["open_failures"] = c.open_failures;
+        j["state_reason"] = c.state_reason.empty() ? Json(nullptr) : Json(c.state_reason);
+        all[name] = std::move(j);
+    }
+    return all;
+}
+
+// Issue 5: sweep plan, homing and motor health.
+void add_motion(const MotionStatus& m, Json& j) {
+    auto text = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
+    j["sweep"] = {{"plan", m.plan},
+                  {"stop_index", m.stop_index},
+                  {"stops", m.stops},
+                  {"capture", m.capture},
+                  {"captures", m.captures},
+                  {"heading", or_null(m.heading)},
+                  {"resume_at", or_null(m.resume_at)}};
+    j["homing"] = {{"active", m.homing},
+                   {"step", text(m.homing_step)},
+                   {"step_index", m.homing_step_index},
+                   {"steps", m.homing_steps},
+                   {"wait_until", or_null(m.homing_wait_until)},
+                   {"result", m.homing_result}};
+    j["health"] = {{"position_trusted", m.position_trusted},
+                   {"faults", m.faults},
+                   {"warnings", m.warnings},
+                   {"last_fault", text(m.last_fault)}};
+    j["capture_held"] = text(m.capture_held);
+}
+
 // An empty std::map must still serialise as {} (nlohmann's default null would not).
 template <typename Map>
 Json map_json(const Map& m) {
@@ -67,6 +126,8 @@ std::string to_json(const CamEvent& e) {
     j["width"] = e.width;
     j["height"] = e.height;
     j["cycle"] = e.cycle;
+    j["id"] = e.id;
+    j["seq"] = e.seq;
     return dump(j);
 }
 
@@ -84,6 +145,10 @@ std::string to_json(const StatusReport& s) {
     j["counters"] = counters_json(s.counters);
     j["last_error"] = s.last_error.empty() ? Json(nullptr) : Json(s.last_error);
     j["uptime_s"] = s.uptime_s;
+    j["broker"] = broker_json(s.broker);
+    j["outbox_bytes"] = s.outbox_bytes;
+    j["camera_counters"] = camera_counters_json(s.camera_counters);
+    add_motion(s.motion, j);
     return dump(j);
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/telemetry.hpp"
 #include "core/time.hpp"
@@ -15,13 +16,16 @@ namespace fg {
 struct CamEvent {
     std::string tower;
     std::string camera;
-    int heading = 0;          ///< degrees x 10
-    UnixMs timestamp = 0;     ///< equals the file's name
-    std::string file;         ///< "<CAMERA>/<timestamp>.jxl", relative to [storage] root
+    int heading = 0;       ///< degrees x 10
+    UnixMs timestamp = 0;  ///< equals the file's name
+    std::string file;      ///< "<CAMERA>/<timestamp>.jxl", relative to [storage] root
     std::uint64_t bytes = 0;
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::uint64_t cycle = 0;
+    // Added by issue 4, after the original fields:
+    std::string id;         ///< unique per saved file, the same on every resend: "<tower>/<file>"
+    std::uint64_t seq = 0;  ///< per-tower sequence number, increasing, kept across restarts
 };
 
 std::string to_json(const CamEvent& e);
@@ -39,6 +43,53 @@ struct Counters {
     std::uint64_t serial_reopens = 0;
 };
 
+/// One camera's counters as Status reports them (issue 3, docs/cameras.md).
+struct CameraCounters {
+    std::uint64_t frames_delivered = 0;   ///< kept frames handed to the encoder queue
+    std::uint64_t settle_frames = 0;      ///< settle frames received and dropped
+    std::uint64_t triggers_dropped = 0;   ///< triggers refused: camera offline or queue full
+    std::uint64_t frame_timeouts = 0;     ///< triggers with no frame within frame_timeout_ms
+    std::uint64_t frames_incomplete = 0;  ///< frames with a bad status, size or format
+    std::uint64_t frame_retries = 0;      ///< re-triggers of a missing or incomplete kept frame
+    std::uint64_t frames_failed = 0;      ///< kept frames given up after every retry
+    std::uint64_t reopens = 0;            ///< successful opens after the camera was lost
+    std::uint64_t open_failures = 0;      ///< open attempts that failed
+    std::string state_reason;             ///< why it is offline; empty while online
+};
+
+/// The broker connection as Status reports it (issue 4).
+struct BrokerState {
+    bool connected = false;
+    std::string uri;                           ///< the broker in use or last tried
+    std::optional<UnixMs> disconnected_since;  ///< null while connected
+    std::string last_error;                    ///< last connect/connection error; empty: none
+    std::optional<UnixMs> last_error_at;
+    std::uint64_t failed_connects = 0;  ///< connect attempts refused or failed since start
+    std::uint64_t reconnects = 0;       ///< successful connects after the first
+};
+
+/// Sweep plan, homing and motor health (issue 5, docs/operations.md "Status fields").
+struct MotionStatus {
+    std::string plan = "firmware";    ///< [sweep] plan: "firmware" | "headings"
+    std::size_t stop_index = 0;       ///< headings: current stop, 0-based
+    std::size_t stops = 0;            ///< headings: number of stops
+    int capture = 0;                  ///< captures done at the current stop
+    int captures = 1;                 ///< captures wanted at the current stop
+    std::optional<double> heading;    ///< headings: the current stop's heading
+    std::optional<UnixMs> resume_at;  ///< when a pointed gimbal returns to the sweep
+    std::string capture_held;   ///< why capture is held ("homing", "fault: stall"); empty: not
+    bool homing = false;        ///< the endstop sequence is running
+    std::string homing_step;    ///< the last line sent ("q"), empty before the first
+    int homing_step_index = 0;  ///< 1-based index of homing_step
+    int homing_steps = 0;
+    std::optional<UnixMs> homing_wait_until;  ///< the wait's end while waiting
+    std::string homing_result = "never";      ///< "never" | "running" | "done" | "cancelled"
+    bool position_trusted = true;
+    std::vector<std::string> faults;    ///< active: "stall", "deviation", ...
+    std::vector<std::string> warnings;  ///< active: "temp_high", ...
+    std::string last_fault;             ///< the latest fault's message; empty: none yet
+};
+
 struct StatusReport {
     std::string tower;
     std::string version;
@@ -52,6 +103,10 @@ struct StatusReport {
     Counters counters;
     std::string last_error;  ///< empty: none
     double uptime_s = 0.0;
+    BrokerState broker;
+    std::size_t outbox_bytes = 0;
+    std::map<std::string, CameraCounters> camera_counters;  ///< issue 3: per camera
+    MotionStatus motion;  ///< issue 5: "sweep", "homing", "health", "capture_held"
 };
 
 std::string to_json(const StatusReport& s);

@@ -33,6 +33,8 @@ CamEvent sample_event() {
     e.width = 2056;
     e.height = 2464;
     e.cycle = 17;
+    e.id = "T01/RGB/1765572000123.jxl";
+    e.seq = 42;
     return e;
 }
 
@@ -40,7 +42,7 @@ TEST(Messages, CamEventIsExactlyTheDocumentedText) {
     EXPECT_EQ(to_json(sample_event()),
               R"({"tower":"T01","camera":"RGB","heading":1234,"timestamp":1765572000123,)"
               R"("file":"RGB/1765572000123.jxl","bytes":812345,"width":2056,"height":2464,)"
-              R"("cycle":17})");
+              R"("cycle":17,"id":"T01/RGB/1765572000123.jxl","seq":42})");
 }
 
 TEST(Messages, CamEventFieldTypes) {
@@ -86,7 +88,8 @@ TEST(Messages, StatusFieldsInOrder) {
     const Json j = Json::parse(to_json(sample_status()));
     EXPECT_EQ(keys(j), (Keys{"tower", "version", "mode", "target_heading", "telemetry",
                              "serial_open", "cameras_online", "queue_depths", "outbox_depth",
-                             "counters", "last_error", "uptime_s"}));
+                             "counters", "last_error", "uptime_s", "broker", "outbox_bytes",
+                             "camera_counters", "sweep", "homing", "health", "capture_held"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");

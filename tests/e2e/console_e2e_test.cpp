@@ -1,0 +1,242 @@
+// Black-box: the operator console of the real `firegimbal --sim` (with a real
+// mosquitto). A session on a pty, as an operator at a terminal types it; stdin as a
+// pipe that ends; and the daemon with stdin on /dev/null and with stdin closed, as
+// under systemd, where it must run on without a console.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/support/mosquitto.hpp"
+#include "tests/support/mqtt_probe.hpp"
+#include "tests/support/process.hpp"
+
+namespace fg::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+const std::string kPrefix = "GGS/FWT/T01/";
+
+// An owned descriptor.
+class Fd {
+  public:
+    explicit Fd(int fd = -1) : fd_(fd) {}
+    Fd(Fd&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+    Fd& operator=(Fd&& o) noexcept {
+        reset(std::exchange(o.fd_, -1));
+        return *this;
+    }
+    ~Fd() { reset(); }
+    int get() const { return fd_; }
+    void reset(int fd = -1) {
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = fd;
+    }
+
+  private:
+    int fd_;
+};
+
+// A pseudo-terminal: the test holds the master, the daemon gets the slave as its
+// stdin and stdout. Canonical mode (lines, as at a terminal), echo off so the
+// master shows only the daemon's answers.
+struct Pty {
+    Fd master;
+    Fd slave;
+
+    Pty() {
+        master.reset(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
+        if (master.get() < 0 || ::grantpt(master.get()) != 0 || ::unlockpt(master.get()) != 0) {
+            throw std::runtime_error("posix_openpt failed");
+        }
+        slave.reset(::open(::ptsname(master.get()), O_RDWR | O_NOCTTY | O_CLOEXEC));
+        if (slave.get() < 0) throw std::runtime_error("cannot open the pty's slave");
+        termios t{};
+        ::tcgetattr(slave.get(), &t);
+        t.c_lflag &= ~static_cast<tcflag_t>(ECHO | ECHONL);
+        ::tcsetattr(slave.get(), TCSANOW, &t);
+    }
+};
+
+// What the daemon wrote to a descriptor, read as it arrives.
+class Reader {
+  public:
+    explicit Reader(int fd) : fd_(fd) {}
+
+    // Waits (poll on the descriptor, no sleeping) until the output holds `text`
+    // after what earlier waits consumed; true when it did within `timeout`.
+    bool wait_for(const std::string& text, std::chrono::milliseconds timeout) {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        while (seen_.find(text, consumed_) == std::string::npos) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0) return false;
+            pollfd p{fd_, POLLIN, 0};
+            if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
+            char buf[4096];
+            const ssize_t n = ::read(fd_, buf, sizeof buf);
+            if (n <= 0) return false;  // the writer is gone (EIO on a pty)
+            for (ssize_t i = 0; i < n; ++i) {
+                if (buf[i] != '\r') seen_ += buf[i];  // a terminal writes "\r\n"
+            }
+        }
+        consumed_ = seen_.find(text, consumed_) + text.size();
+        return true;
+    }
+    const std::string& seen() const { return seen_; }
+
+  private:
+    int fd_;
+    std::string seen_;
+    std::size_t consumed_ = 0;
+};
+
+void type(int fd, const std::string& line) {
+    const std::string s = line + "\n";
+    ASSERT_EQ(::write(fd, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+}
+
+class ConsoleE2E : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        broker_.start();
+        probe_.connect(broker_.uri());
+        probe_.subscribe(kPrefix + "#");
+        std::ostringstream c;
+        c << "[tower]\nname = T01\n"
+          << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
+          << "[storage]\nroot = " << (dir_.path() / "images").string() << "\n"
+          << "[mqtt]\nuri = " << broker_.uri() << "\nstatus_interval_s = 1\n"
+          << "[sim]\nslew_deg_s = 180\naccel_deg_s2 = 720\nsettle_ms = 50\n"
+          << "[camera.RGB]\nwidth = 64\nheight = 48\n";
+        write_file(config(), c.str());
+    }
+
+    fs::path config() const { return dir_.path() / "firegimbal.ini"; }
+    fs::path log() const { return dir_.path() / "firegimbal.log"; }
+    std::string log_text() const { return read_file(log()); }
+
+    Process start(const Process::Stdio& stdio) {
+        return Process::spawn_with_stdio(
+            {bin_path("firegimbal"), "--sim", "-c", config().string(), "--log-level", "debug"},
+            stdio, log());
+    }
+
+    bool log_says(const std::string& text, std::chrono::milliseconds timeout) {
+        return wait_until([&] { return log_text().find(text) != std::string::npos; }, timeout);
+    }
+
+    // The daemon works without a console: a CamEvent arrives, then SIGTERM exits 0.
+    void expect_runs_and_stops(Process& daemon) {
+        ASSERT_TRUE(probe_.wait_for(MqttProbe::on_topic(kPrefix + "CamEvent"), 30s)) << log_text();
+        EXPECT_TRUE(daemon.running());
+        daemon.signal(SIGTERM);
+        EXPECT_EQ(daemon.wait_exit(20s), 0) << log_text();
+    }
+
+    std::optional<Received> wait_status(const std::function<bool(const nlohmann::json&)>& pred) {
+        return probe_.wait_for(
+            [&](const Received& r) {
+                if (r.topic != kPrefix + "Status") return false;
+                const auto j = nlohmann::json::parse(r.payload, nullptr, false);
+                return !j.is_discarded() && pred(j);
+            },
+            15s);
+    }
+
+    TempDir dir_{"fg-console"};
+    Mosquitto broker_;
+    MqttProbe probe_;
+};
+
+TEST_F(ConsoleE2E, SessionOnATerminal) {
+    Pty pty;
+    auto daemon = start({pty.slave.get(), pty.slave.get()});
+    pty.slave.reset();  // the daemon holds it now; EIO on the master once it exits
+    Reader out(pty.master.get());
+
+    type(pty.master.get(), "help");
+    ASSERT_TRUE(out.wait_for("quit ", 15s)) << out.seen() << log_text();
+    EXPECT_NE(out.seen().find("point HDG"), std::string::npos) << out.seen();
+
+    type(pty.master.get(), "point 200");
+    ASSERT_TRUE(out.wait_for("ok: point", 10s)) << out.seen() << log_text();
+    type(pty.master.get(), "  STATUS ");
+    ASSERT_TRUE(out.wait_for("mode point, target 200.00 deg", 10s)) << out.seen();
+    ASSERT_TRUE(out.wait_for("last error:", 5s)) << out.seen();
+    // It took effect through Daemon::execute: the published Status says so too.
+    EXPECT_TRUE(wait_status([](const nlohmann::json& j) {
+        return j.at("mode") == "point" && j.at("target_heading") == 200.0;
+    })) << log_text();
+
+    type(pty.master.get(), "jump 20");
+    ASSERT_TRUE(out.wait_for("error: unknown command 'jump': allowed: status, point HDG", 10s))
+        << out.seen();
+    type(pty.master.get(), "point");
+    ASSERT_TRUE(out.wait_for("error: 'point' needs a heading", 10s)) << out.seen();
+    // Parsed, then refused by Daemon::execute (the controller takes printable ASCII only).
+    type(pty.master.get(), "raw a\x01b");
+    ASSERT_TRUE(out.wait_for("error: raw: ", 10s)) << out.seen() << log_text();
+
+    type(pty.master.get(), "sweep");
+    ASSERT_TRUE(out.wait_for("ok: sweep", 10s)) << out.seen();
+    type(pty.master.get(), "status");
+    ASSERT_TRUE(out.wait_for("mode sweep\n", 10s)) << out.seen();
+
+    type(pty.master.get(), "raw p");
+    ASSERT_TRUE(out.wait_for("ok: raw", 10s)) << out.seen();
+    EXPECT_TRUE(log_says("raw command to the motor controller: 'p'", 5s)) << log_text();
+
+    type(pty.master.get(), "quit");
+    EXPECT_EQ(daemon.wait_exit(20s), 0) << log_text();
+    // Shut down as on SIGTERM: the retained Availability says offline.
+    EXPECT_TRUE(probe_.wait_for(MqttProbe::message_is(kPrefix + "Availability", "offline"), 5s));
+}
+
+TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
+    int in[2];
+    int out[2];
+    ASSERT_EQ(::pipe2(in, O_CLOEXEC), 0);
+    ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
+    Fd in_read(in[0]), in_write(in[1]), out_read(out[0]), out_write(out[1]);
+    auto daemon = start({in_read.get(), out_write.get()});
+    in_read.reset();
+    out_write.reset();
+    Reader answers(out_read.get());
+
+    type(in_write.get(), "pause");
+    type(in_write.get(), "status");
+    ASSERT_TRUE(answers.wait_for("ok: pause", 15s)) << answers.seen() << log_text();
+    ASSERT_TRUE(answers.wait_for("mode pause", 10s)) << answers.seen();
+    type(in_write.get(), "sweep");
+    ASSERT_TRUE(answers.wait_for("ok: sweep", 10s)) << answers.seen();
+    in_write.reset();  // end of input
+    ASSERT_TRUE(log_says("console off: end of input on stdin", 10s)) << log_text();
+    expect_runs_and_stops(daemon);
+}
+
+TEST_F(ConsoleE2E, StdinOnDevNullRunsWithoutAConsole) {
+    Fd null_in(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+    auto daemon = start({null_in.get(), Process::Stdio::kClosed});
+    ASSERT_TRUE(log_says("console off: stdin is a device that is not a terminal", 15s))
+        << log_text();
+    expect_runs_and_stops(daemon);
+}
+
+TEST_F(ConsoleE2E, StdinClosedRunsWithoutAConsole) {
+    auto daemon = start({Process::Stdio::kClosed, Process::Stdio::kClosed});
+    ASSERT_TRUE(log_says("console off: stdin is closed", 15s)) << log_text();
+    expect_runs_and_stops(daemon);
+}
+
+}  // namespace
+}  // namespace fg::test
