@@ -98,8 +98,9 @@ void Client::publish(const std::string& topic, const std::string& payload) {
 
 std::optional<Message> Client::next(const std::function<bool(const Message&)>& pred,
                                     std::optional<std::chrono::milliseconds> timeout) {
-    const auto deadline =
-        timeout ? std::optional(std::chrono::steady_clock::now() + *timeout) : std::nullopt;
+    // A plain time point (not an optional) keeps gcc's -Wmaybe-uninitialized quiet at -O2.
+    const auto deadline = timeout ? std::chrono::steady_clock::now() + *timeout
+                                  : std::chrono::steady_clock::time_point::max();
     std::unique_lock lock(mutex_);
     while (true) {
         while (!queue_.empty()) {
@@ -109,9 +110,9 @@ std::optional<Message> Client::next(const std::function<bool(const Message&)>& p
         }
         if (interrupted_) throw CtlError(kExInterrupted, "interrupted");
         if (lost_) throw CtlError(kExUnavailable, "connection to broker lost: " + *lost_);
-        if (!deadline) {
+        if (!timeout) {
             arrived_.wait(lock);
-        } else if (arrived_.wait_until(lock, *deadline) == std::cv_status::timeout &&
+        } else if (arrived_.wait_until(lock, deadline) == std::cv_status::timeout &&
                    queue_.empty()) {
             return std::nullopt;
         }
