@@ -15,8 +15,10 @@ if(FG_WERROR)
     add_compile_options(-Werror)
 endif()
 if(FG_SANITIZE)
+    # gcc 12 reports -Wmaybe-uninitialized false positives inside std::variant
+    # once ASan instruments it; the plain -Werror build keeps that warning.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                        -fno-omit-frame-pointer)
+                        -fno-omit-frame-pointer -Wno-maybe-uninitialized)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
