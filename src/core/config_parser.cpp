@@ -97,7 +97,7 @@ char* IniRun::read(char* buf, int size, void* self) {
         line = {};
     }
     if (line.starts_with('[')) run->on_header(line);
-    std::memcpy(buf, line.data(), line.size());
+    if (!line.empty()) std::memcpy(buf, line.data(), line.size());  // data() may be null
     buf[line.size()] = '\n';
     buf[line.size() + 1] = '\0';
     return buf;
