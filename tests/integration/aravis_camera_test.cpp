@@ -130,8 +130,9 @@ TEST_F(AravisCameraTest, SettleFramesThenKeptFrameIsThePatternAfterLosslessJxlAn
     auto cam_proc = fake("127.0.0.2", "FG-ONE");
     cam_proc.start();
     const std::uint32_t w = 320, h = 200;
-    AravisCamera cam(config_for("NIR", "127.0.0.2", w, h));
+    // Declared first so it outlives the camera's thread, which calls it until stop().
     Recorder rec;
+    AravisCamera cam(config_for("NIR", "127.0.0.2", w, h));
     cam.start(rec.handlers());
     ASSERT_TRUE(rec.wait_state(true, 10s)) << "camera never came online";
     cam.trigger(tag(1, 0, false));
@@ -186,8 +187,9 @@ TEST_F(AravisCameraTest, BayerFramesArriveAsRgb8) {
     CameraConfig cfg = config_for("RGB", "127.0.0.2", 64, 48);
     cfg.pixel_format = PixelFormat::RGB8;
     cfg.sensor_format = "BayerRG8";
-    AravisCamera cam(cfg);
+    // Declared first so it outlives the camera's thread, which calls it until stop().
     Recorder rec;
+    AravisCamera cam(cfg);
     cam.start(rec.handlers());
     ASSERT_TRUE(rec.wait_state(true, 10s));
     cam.trigger(tag(7, 0, true));
@@ -203,8 +205,9 @@ TEST_F(AravisCameraTest, PixelFormatTheCameraLacksIsReportedWithWhatItOffers) {
     CameraConfig cfg = config_for("ACR", "127.0.0.2", 64, 48);
     cfg.pixel_format = PixelFormat::RGB8;
     cfg.sensor_format = "BayerBG8";  // the project's GenICam offers BayerRG8 only
-    AravisCamera cam(cfg);
+    // Declared first so it outlives the camera's thread, which calls it until stop().
     Recorder rec;
+    AravisCamera cam(cfg);
     cam.start(rec.handlers());
     const auto reason = rec.wait_state(false, 10s);
     ASSERT_TRUE(reason);
@@ -216,8 +219,9 @@ TEST_F(AravisCameraTest, PixelFormatTheCameraLacksIsReportedWithWhatItOffers) {
 }
 
 TEST_F(AravisCameraTest, AbsentAtStartComesOnlineWhenItAppears) {
-    AravisCamera cam(config_for("RGB", "127.0.0.3", 64, 48));
+    // Declared first so it outlives the camera's thread, which calls it until stop().
     Recorder rec;
+    AravisCamera cam(config_for("RGB", "127.0.0.3", 64, 48));
     cam.start(rec.handlers());
     const auto reason = rec.wait_state(false, 20s);
     ASSERT_TRUE(reason) << "an absent camera is reported offline";
@@ -238,8 +242,9 @@ TEST_F(AravisCameraTest, AbsentAtStartComesOnlineWhenItAppears) {
 TEST_F(AravisCameraTest, KilledCameraGoesOfflineAndComesBackAfterRestart) {
     auto cam_proc = fake("127.0.0.4", "FG-KILL");
     cam_proc.start();
-    AravisCamera cam(config_for("NIR", "127.0.0.4", 64, 48));
+    // Declared first so it outlives the camera's thread, which calls it until stop().
     Recorder rec;
+    AravisCamera cam(config_for("NIR", "127.0.0.4", 64, 48));
     cam.start(rec.handlers());
     ASSERT_TRUE(rec.wait_state(true, 10s));
     cam.trigger(tag(1, 0, true));
