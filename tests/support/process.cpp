@@ -29,6 +29,21 @@ int decode_status(int status) {
     return -1;
 }
 
+// Starts argv with the prepared file actions, which it destroys; returns the pid.
+pid_t spawn_pid(const std::vector<std::string>& argv, posix_spawn_file_actions_t& actions) {
+    std::vector<char*> args;
+    for (const auto& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+        throw std::runtime_error("spawn " + argv[0] + ": " + std::strerror(rc));
+    }
+    return pid;
+}
+
 }  // namespace
 
 Process Process::spawn(const std::vector<std::string>& argv,
@@ -42,17 +57,7 @@ Process Process::spawn(const std::vector<std::string>& argv,
                                          0644);
         posix_spawn_file_actions_adddup2(&actions, 1, 2);
     }
-    std::vector<char*> args;
-    for (const auto& a : argv)
-        args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-        throw std::runtime_error("spawn " + argv[0] + ": " + std::strerror(rc));
-    }
-    return Process(pid);
+    return Process(spawn_pid(argv, actions));
 }
 
 Process Process::spawn_with_stdio(const std::vector<std::string>& argv, const Stdio& stdio,
@@ -74,17 +79,7 @@ Process Process::spawn_with_stdio(const std::vector<std::string>& argv, const St
     } else {
         posix_spawn_file_actions_adddup2(&actions, 2, 1);
     }
-    std::vector<char*> args;
-    for (const auto& a : argv)
-        args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-        throw std::runtime_error("spawn " + argv[0] + ": " + std::strerror(rc));
-    }
-    return Process(pid);
+    return Process(spawn_pid(argv, actions));
 }
 
 Process::Process(Process&& other) noexcept : pid_(other.pid_), status_(other.status_) {
