@@ -22,8 +22,13 @@ if(FG_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The version every program prints and Status reports.
-add_compile_definitions(FG_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+
+# The version every program prints and Status reports: a generated header
+# (fg/version.hpp), so a version bump rebuilds only the files that include it.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/fg/version.hpp @ONLY)
+add_library(fg_version INTERFACE)
+target_include_directories(fg_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
 include(cmake/Dependencies.cmake)
 

@@ -45,7 +45,11 @@ fuzz: deps
 	cmake --build $(FUZZ_DIR) -j $(JOBS)
 	sh scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
-demo: build
+# Builds only the three programs the demo runs (not the test suite).
+DEMO_TARGETS = firegimbal firegimbal-sim firegimbalctl
+
+demo: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(DEMO_TARGETS)
 	sh scripts/demo.sh $(BUILD_DIR)
 
 bench: build

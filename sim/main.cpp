@@ -22,6 +22,7 @@
 #include <variant>
 
 #include "core/config.hpp"
+#include "fg/version.hpp"
 #include "sim/control_fifo.hpp"
 #include "sim/sim_controller.hpp"
 
@@ -112,7 +113,7 @@ std::variant<SimOptions, int> parse(int argc, char** argv) {
             return 0;
         }
         if (vm.count("version")) {
-            std::cout << "firegimbal-sim " << FG_VERSION << "\n";
+            std::cout << "firegimbal-sim " << fg::kVersion << "\n";
             return 0;
         }
         po::notify(vm);

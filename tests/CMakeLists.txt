@@ -6,8 +6,8 @@ include(GoogleTest)
 file(GLOB FG_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(fg_test_support STATIC ${FG_SUPPORT_SOURCES})
 target_include_directories(fg_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(fg_test_support PUBLIC fg_core PahoMqttCpp::paho-mqttpp3 GTest::gtest
-                      Threads::Threads)
+target_link_libraries(fg_test_support PUBLIC fg_core Boost::headers PahoMqttCpp::paho-mqttpp3
+                      GTest::gtest Threads::Threads)
 target_compile_definitions(fg_test_support PUBLIC
     FG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     FG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -20,13 +20,23 @@ function(fg_add_tests layer libs)
         target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
         # Integration and e2e tests start the real programs: build them first.
         if(NOT layer STREQUAL "unit")
-            add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl)
+            add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl scene_dump)
         endif()
         gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
                              PROPERTIES LABELS ${layer})
     endforeach()
 endfunction()
 
-fg_add_tests(unit "fg_core;fg_sim")
+# Unit tests of app classes (BrokerSession, CommandHandler, CaptureDriver) stand on
+# fakes (support/fake_mqtt_link) and a manually run io_context: they link fg_app.
+fg_add_tests(unit "fg_app")
 fg_add_tests(integration "fg_app;fg_io;fg_sim")
 fg_add_tests(e2e "fg_core")
+
+# The install rules put the three programs and the demo image where GNUInstallDirs says.
+add_test(NAME build.install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DPREFIX=${PROJECT_BINARY_DIR}/install-check
+                 -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+set_tests_properties(build.install PROPERTIES LABELS e2e)

@@ -2,6 +2,10 @@
 file(GLOB FG_CTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ctl_*.cpp)
 add_executable(firegimbalctl ${FG_CTL_SOURCES})
 target_link_libraries(firegimbalctl PRIVATE fg_core PahoMqttCpp::paho-mqttpp3 Boost::program_options)
+install(TARGETS firegimbalctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Regenerates assets/test_smoke.jxl (scripts/make-test-smoke.sh, docs/demo-and-display.md).
 add_executable(make_test_smoke make_test_smoke.cpp)
 target_link_libraries(make_test_smoke PRIVATE fg_io fg_sim)
+# Writes one frame of the simulated scene as PPM to look at (docs/simulator-scene.md).
+add_executable(scene_dump scene_dump.cpp)
+target_link_libraries(scene_dump PRIVATE fg_sim)

@@ -67,7 +67,8 @@ std::unique_ptr<OutboxStore> open_store(const Config& c) {
 
 }  // namespace
 
-BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks)
+BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks,
+                             const MqttLinkFactory& make_link)
     : io_(io),
       tower_(config.tower.name),
       hooks_(std::move(hooks)),
@@ -90,7 +91,7 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
         on_connect_failed(uri, reason);
     };
     try {
-        link_ = make_paho_link(io, link_settings(config), std::move(h));
+        link_ = make_link(link_settings(config), std::move(h));
     } catch (const std::invalid_argument& e) {
         throw ConfigError(e.what());
     }
@@ -121,10 +122,6 @@ void BrokerSession::restore_from_journal() {
 
 void BrokerSession::start() {
     link_->start();
-}
-
-bool BrokerSession::connected() const {
-    return link_->connected();
 }
 
 void BrokerSession::publish_event(CamEvent event) {

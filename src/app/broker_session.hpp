@@ -8,8 +8,12 @@
 // journal when the broker acknowledges it. At start-up the journal's
 // messages are sent again, oldest first. So: at least once, in order.
 //
+// The link is injected (MqttLinkFactory): the daemon's wiring builds the Paho
+// one, unit tests a fake (tests/support/fake_mqtt_link.hpp) that they drive by
+// hand on a manually run io_context.
+//
 // Threads: every method and hook runs on the io_context's thread (the link
-// posts its Paho callbacks there).
+// posts its callbacks there).
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -39,9 +43,10 @@ class BrokerSession {
         std::function<void(const std::string& error)> on_error = nullptr;
     };
 
-    /// Reads [mqtt] password_file and opens the outbox journal (throws
-    /// ConfigError naming the key when either cannot be used).
-    BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks);
+    /// Reads [mqtt] password_file, opens the outbox journal and makes the link
+    /// with `make_link` (throws ConfigError naming the key when any cannot be used).
+    BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks,
+                  const MqttLinkFactory& make_link);
     ~BrokerSession();
 
     void start();
@@ -55,7 +60,6 @@ class BrokerSession {
     /// Publishes `offline` and disconnects (bounded wait).
     void stop();
 
-    bool connected() const;
     std::size_t outbox_depth() const { return outbox_.size(); }
     std::size_t outbox_bytes() const { return outbox_.bytes(); }
     std::uint64_t events_published() const { return events_published_; }

@@ -47,7 +47,6 @@ class CaptureDriver {
     void set_homing_hold(bool held);
     void set_rehome_on_recovery(bool on) { rehome_on_recovery_ = on; }
     void stop();
-    bool running() const { return running_; }
 
     const CaptureCycle& cycle() const { return cycle_; }
     const MotorHealth& health() const { return health_; }

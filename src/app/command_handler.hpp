@@ -33,7 +33,8 @@ class CommandHandler {
     /// One message on the Command topic. Always answers with exactly one ack.
     void on_message(const std::string& payload, bool retained);
 
-    std::uint64_t refused() const { return refused_; }  ///< bad or retained payloads
+    /// Bad or retained payloads refused before execute: Status counters.commands_refused.
+    std::uint64_t refused() const { return refused_; }
 
   private:
     Hooks hooks_;

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/rendered_scene.hpp"
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "core/telemetry_codec.hpp"
+#include "fg/version.hpp"
 #include "io/camera/camera_factory.hpp"
 
 namespace fg {
@@ -136,7 +138,8 @@ Daemon::Daemon(DaemonOptions options)
                                  on_control(leaf, p, r);
                              },
                              [this](bool up, const std::string& reason) { on_broker(up, reason); },
-                             [this](const std::string& error) { record_error(error); }});
+                             [this](const std::string& error) { record_error(error); }},
+        paho_link_factory(io_));
     commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
         [this](const OperatorCommand& cmd, const std::string& source) {
             return execute(cmd, source);
@@ -157,10 +160,11 @@ void Daemon::build_cameras() {
     const Config& c = opt_.config;
     std::function<double()> heading = [this] { return telemetry_heading_.load(); };
     if (sim_) heading = [sim = sim_.get()] { return sim->heading(); };
+    const auto scene = make_rendered_scene(c.sim);
     for (const CameraConfig& cam : cameras_to_run(c, opt_.sim)) {
         const CameraBackend backend =
             cam.backend.value_or(opt_.sim ? CameraBackend::Sim : CameraBackend::Aravis);
-        cameras_.push_back(make_camera(cam, backend, c.sim, heading));
+        cameras_.push_back(make_camera(cam, backend, scene, heading));
         cameras_online_[cam.name] = false;
     }
 }
@@ -178,7 +182,7 @@ int Daemon::run() {
 }
 
 void Daemon::start() {
-    spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", FG_VERSION,
+    spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", kVersion,
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
     broker_->start();
     serial_->start();
@@ -340,7 +344,7 @@ void Daemon::record_error(const std::string& message) {
 StatusReport Daemon::status() const {
     StatusReport s;
     s.tower = opt_.config.tower.name;
-    s.version = FG_VERSION;
+    s.version = kVersion;
     const CaptureCycle& cycle = capture_->cycle();
     s.mode = paused_for_homing_ ? "pause" : to_string(cycle.mode());
     s.target_heading = cycle.goal();  // point target, or the headings plan's current stop
@@ -355,6 +359,7 @@ StatusReport Daemon::status() const {
     s.counters.frames_dropped = pool_->frames_dropped();
     s.counters.events_published = broker_->events_published();
     s.counters.events_dropped = broker_->events_dropped();
+    s.counters.commands_refused = commands_->refused();
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
     s.broker = broker_->broker_state();

@@ -12,6 +12,7 @@
 #include "app/logging.hpp"
 #include "core/config_parser.hpp"
 #include "core/sweep_plan_config.hpp"
+#include "fg/version.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (cli.show_version) {
-        std::cout << "firegimbal " << FG_VERSION << "\n";
+        std::cout << "firegimbal " << fg::kVersion << "\n";
         return 0;
     }
     try {

@@ -3,4 +3,5 @@
 file(GLOB FG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fg_core STATIC ${FG_CORE_SOURCES})
 target_include_directories(fg_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::INIH)
+# No logger in core (it is pure); inih is an implementation detail of config_parser.cpp.
+target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::INIH)

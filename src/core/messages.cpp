@@ -42,6 +42,7 @@ Json counters_json(const Counters& c) {
     j["cycles_completed"] = c.cycles_completed;
     j["cycles_aborted"] = c.cycles_aborted;
     j["serial_reopens"] = c.serial_reopens;
+    j["commands_refused"] = c.commands_refused;
     return j;
 }
 

@@ -41,6 +41,8 @@ struct Counters {
     std::uint64_t cycles_completed = 0;
     std::uint64_t cycles_aborted = 0;
     std::uint64_t serial_reopens = 0;
+    std::uint64_t commands_refused =
+        0;  ///< Command payloads refused before running (bad, retained)
 };
 
 /// One camera's counters as Status reports them (issue 3, docs/cameras.md).

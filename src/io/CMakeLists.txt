@@ -2,5 +2,7 @@
 file(GLOB_RECURSE FG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fg_io STATIC ${FG_IO_SOURCES})
 target_include_directories(fg_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fg_io PUBLIC fg_core fg_sim Boost::headers PahoMqttCpp::paho-mqttpp3
-                      PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads)
+# No fg_sim: the simulated camera draws through the SimScene interface, and the
+# app wires the sim library's renderer into it (app/rendered_scene.*).
+target_link_libraries(fg_io PUBLIC fg_core Boost::headers PahoMqttCpp::paho-mqttpp3
+                      PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads PRIVATE spdlog::spdlog)

@@ -81,4 +81,10 @@ std::unique_ptr<MqttLink> make_paho_link(boost::asio::io_context& io, MqttSettin
     return std::make_unique<PahoMqttLink>(io, std::move(settings), std::move(handlers));
 }
 
+MqttLinkFactory paho_link_factory(boost::asio::io_context& io) {
+    return [&io](MqttSettings settings, MqttLink::Handlers handlers) {
+        return make_paho_link(io, std::move(settings), std::move(handlers));
+    };
+}
+
 }  // namespace fg

@@ -79,4 +79,14 @@ class MqttLink {
 std::unique_ptr<MqttLink> make_paho_link(boost::asio::io_context& io, MqttSettings settings,
                                          MqttLink::Handlers handlers);
 
+/// How the daemon's BrokerSession gets its link: the daemon's wiring passes
+/// paho_link_factory(io); unit tests pass one that builds a fake
+/// (tests/support/fake_mqtt_link.hpp). Called once, on the io thread; may throw
+/// std::invalid_argument like make_paho_link.
+using MqttLinkFactory =
+    std::function<std::unique_ptr<MqttLink>(MqttSettings settings, MqttLink::Handlers handlers)>;
+
+/// make_paho_link on `io` (which must outlive every link it makes).
+MqttLinkFactory paho_link_factory(boost::asio::io_context& io);
+
 }  // namespace fg

@@ -12,6 +12,9 @@
 #include <thread>
 #include <vector>
 
+#include "app/rendered_scene.hpp"
+#include "tests/support/frames.hpp"
+
 namespace fg {
 namespace {
 
@@ -25,17 +28,12 @@ SimCameraSettings small_settings(PixelFormat fmt = PixelFormat::RGB8) {
     s.width = 64;
     s.height = 48;
     s.rotate = Rotation::None;
+    s.scene = std::make_shared<RenderedScene>(SceneParams{});
     return s;
 }
 
 TriggerTag tag(std::uint64_t cycle, int index, bool keep) {
-    TriggerTag t;
-    t.cycle = cycle;
-    t.index = index;
-    t.keep = keep;
-    t.heading_deg = 10.0 * index + 0.5;
-    t.unix_ms = 1765572000000 + index;
-    return t;
+    return test::trigger_tag(cycle, index, keep, 10.0 * index + 0.5, 1765572000000 + index);
 }
 
 /// Collects what the camera thread hands over; the test thread waits on it.
@@ -160,7 +158,9 @@ TEST(SimCamera, DeliversOneFramePerTriggerInOrderWithTheTagUnchanged) {
 TEST(SimCamera, KeptFrameShowsTheSceneAtTheActualHeading) {
     std::atomic<double> heading{200.0};
     auto settings = small_settings(PixelFormat::Mono8);
-    settings.scene.smoke_bearing_deg = 205.0;
+    SceneParams scene;
+    scene.smoke_bearing_deg = 205.0;
+    settings.scene = std::make_shared<RenderedScene>(scene);
     SimCamera cam(settings, [&] { return heading.load(); });
     Recorder rec;
     cam.start(rec.handlers());
@@ -169,19 +169,24 @@ TEST(SimCamera, KeptFrameShowsTheSceneAtTheActualHeading) {
     ASSERT_TRUE(rec.wait_frames(2));
     cam.stop();
     std::vector<std::uint8_t> expected;
-    render_scene(settings.scene, 200.0, PixelFormat::Mono8, 64, 48, expected);
+    render_scene(scene, 200.0, PixelFormat::Mono8, 64, 48, expected);
     EXPECT_EQ(rec.frames_[1].pixels, expected);
     // The settle frame is the right size and cheap: not rendered.
     EXPECT_EQ(rec.frames_[0].pixels, std::vector<std::uint8_t>(64u * 48u, 0));
 }
 
-TEST(SimCamera, QueueIsBoundedAndTheExcessIsCounted) {
-    SimCamera cam(small_settings(), [] { return 0.0; });
-    Recorder rec;
+/// Starts `cam` and keeps its worker busy in the first frame's handler (release() frees it).
+void start_busy(SimCamera& cam, Recorder& rec) {
     rec.hold_first_frame();
     cam.start(rec.handlers());
     cam.trigger(tag(1, 0, true));
-    ASSERT_TRUE(rec.wait_held());  // the worker is busy: the rest queue up
+    ASSERT_TRUE(rec.wait_held());
+}
+
+TEST(SimCamera, QueueIsBoundedAndTheExcessIsCounted) {
+    SimCamera cam(small_settings(), [] { return 0.0; });
+    Recorder rec;
+    ASSERT_NO_FATAL_FAILURE(start_busy(cam, rec));  // the rest queue up
     for (int i = 1; i <= static_cast<int>(SimCamera::kMaxPending) + 3; ++i)
         cam.trigger(tag(1, i, false));
     EXPECT_EQ(cam.stats().triggers_dropped, 3u);
@@ -196,10 +201,7 @@ TEST(SimCamera, QueueIsBoundedAndTheExcessIsCounted) {
 TEST(SimCamera, StopJoinsCleanlyWithTriggersPending) {
     SimCamera cam(small_settings(), [] { return 0.0; });
     Recorder rec;
-    rec.hold_first_frame();
-    cam.start(rec.handlers());
-    cam.trigger(tag(1, 0, true));
-    ASSERT_TRUE(rec.wait_held());
+    ASSERT_NO_FATAL_FAILURE(start_busy(cam, rec));
     for (int i = 1; i <= 10; ++i)
         cam.trigger(tag(1, i, true));
     // Release the busy worker only once stop() has discarded the queue.
@@ -270,9 +272,20 @@ TEST(SimCamera, BadSettingsAreRejectedWithTheReason) {
     s.name.clear();
     EXPECT_NE(message(s, heading).find("name is empty"), std::string::npos);
     s = small_settings();
-    s.scene.fov_deg = 400;
-    EXPECT_NE(message(s, heading).find("fov_deg"), std::string::npos);
+    s.scene = nullptr;
+    EXPECT_NE(message(s, heading).find("no scene"), std::string::npos);
     EXPECT_NE(message(small_settings(), nullptr).find("heading source"), std::string::npos);
+}
+
+TEST(RenderedScene, AFieldOfViewOutsideTheCircleIsRejectedWithTheReason) {
+    SceneParams p;
+    p.fov_deg = 400;
+    try {
+        RenderedScene scene(p);
+        ADD_FAILURE() << "fov_deg = 400 was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("fov_deg"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

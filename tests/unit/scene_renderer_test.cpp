@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -235,22 +233,6 @@ TEST(SceneRenderer, BadInputIsRejectedWithTheReason) {
     SceneParams lost = p;
     lost.smoke_bearing_deg = INFINITY;
     EXPECT_NE(message(lost, 0, 10, 10).find("smoke_bearing_deg"), std::string::npos);
-}
-
-// FG_SCENE_DUMP=/tmp/view.ppm [FG_SCENE_HEADING=123.4] writes one full-size
-// RGB frame to look at (docs/simulator-scene.md); skipped otherwise.
-TEST(SceneRenderer, DumpsAFrameWhenAsked) {
-    const char* path = std::getenv("FG_SCENE_DUMP");
-    if (path == nullptr) GTEST_SKIP() << "set FG_SCENE_DUMP=FILE.ppm to write a frame";
-    const char* heading = std::getenv("FG_SCENE_HEADING");
-    SceneParams p;
-    const std::uint32_t w = 2464, h = 2056;
-    const auto img =
-        render(p, heading ? std::atof(heading) : p.smoke_bearing_deg, PixelFormat::RGB8, w, h);
-    std::ofstream f(path, std::ios::binary);
-    f << "P6\n" << w << " " << h << "\n255\n";
-    f.write(reinterpret_cast<const char*>(img.data()), static_cast<std::streamsize>(img.size()));
-    ASSERT_TRUE(f.good()) << "could not write " << path;
 }
 
 }  // namespace

@@ -26,19 +26,17 @@ void check_aravis(const CameraConfig& camera) {
 }  // namespace
 
 std::unique_ptr<Camera> make_camera(const CameraConfig& camera, CameraBackend backend,
-                                    const Config::Sim& sim,
+                                    std::shared_ptr<const SimScene> scene,
                                     std::function<double()> heading_source) {
     switch (backend) {
         case CameraBackend::Sim: {
-            SimCameraSettings s;
-            s.name = camera.name;
-            s.format = camera.pixel_format;
-            s.width = camera.width;
-            s.height = camera.height;
-            s.rotate = camera.rotate;
-            s.scene.fov_deg = sim.fov_deg;
-            s.scene.smoke_bearing_deg = sim.smoke_bearing_deg;
-            return std::make_unique<SimCamera>(s, std::move(heading_source));
+            SimCameraSettings s{.name = camera.name,
+                                .format = camera.pixel_format,
+                                .width = camera.width,
+                                .height = camera.height,
+                                .rotate = camera.rotate,
+                                .scene = std::move(scene)};
+            return std::make_unique<SimCamera>(std::move(s), std::move(heading_source));
         }
         case CameraBackend::Aravis:
             check_aravis(camera);

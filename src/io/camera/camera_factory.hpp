@@ -6,14 +6,17 @@
 
 #include "core/config.hpp"
 #include "io/camera/camera.hpp"
+#include "io/camera/sim_scene.hpp"
 
 namespace fg {
 
 /// `backend` is the resolved backend (the section's, or the --sim default).
-/// `heading_source` gives the gimbal's current heading to simulated cameras
+/// `scene` is what simulated cameras see (the app passes the sim library's,
+/// app/rendered_scene); `heading_source` gives them the gimbal's current heading
 /// (called on a camera thread: it must be thread-safe). Throws ConfigError
 /// when the backend is not available in this build.
 std::unique_ptr<Camera> make_camera(const CameraConfig& camera, CameraBackend backend,
-                                    const Config::Sim& sim, std::function<double()> heading_source);
+                                    std::shared_ptr<const SimScene> scene,
+                                    std::function<double()> heading_source);
 
 }  // namespace fg

@@ -13,11 +13,11 @@ void validate(const SimCameraSettings& s, const std::function<double()>& heading
         throw std::invalid_argument("sim camera '" + s.name + "': " + what);
     };
     if (s.name.empty()) fail("name is empty");
-    if (s.width == 0 || s.width > kMaxSceneSide || s.height == 0 || s.height > kMaxSceneSide)
+    if (!s.scene) fail("no scene");
+    const std::uint32_t max = s.scene->max_side();
+    if (s.width == 0 || s.width > max || s.height == 0 || s.height > max)
         fail("size " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", allowed 1.." +
-             std::to_string(kMaxSceneSide) + " per side");
-    if (!(s.scene.fov_deg > 0 && s.scene.fov_deg <= 360))
-        fail("fov_deg = " + std::to_string(s.scene.fov_deg) + ", allowed (0, 360]");
+             std::to_string(max) + " per side");
     if (!heading_source) fail("no heading source");
 }
 
@@ -112,7 +112,7 @@ Frame SimCamera::make_frame(const TriggerTag& tag) const {
     f.tag = tag;
     if (tag.keep) {
         // The actual heading now, not the tag's: a camera sees where it points.
-        render_scene(settings_.scene, heading_source_(), f.format, f.width, f.height, f.pixels);
+        settings_.scene->render(heading_source_(), f.format, f.width, f.height, f.pixels);
     } else {
         f.pixels.assign(static_cast<std::size_t>(f.width) * f.height *
                             static_cast<std::size_t>(channels(f.format)),

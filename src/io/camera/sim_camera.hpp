@@ -1,6 +1,7 @@
 #pragma once
-// Camera backend that renders the simulated scene (sim/scene_renderer) at the
-// gimbal's actual heading when triggered: the demo's and the tests' camera.
+// Camera backend that renders a SimScene (io/camera/sim_scene.hpp; the app
+// wires in the sim library's landscape) at the gimbal's actual heading when
+// triggered: the demo's and the tests' camera.
 //
 // Threads: one worker thread per camera renders and runs the handlers;
 // trigger() and the accessors may be called from any thread and never block
@@ -18,23 +19,24 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
-#include "sim/scene_renderer.hpp"
+#include "io/camera/sim_scene.hpp"
 
 namespace fg {
 
 struct SimCameraSettings {
     std::string name;  ///< camera name in paths and CamEvents
     PixelFormat format = PixelFormat::Mono8;
-    std::uint32_t width = 1280;         ///< rendered columns, 1..kMaxSceneSide
-    std::uint32_t height = 1024;        ///< rendered rows, 1..kMaxSceneSide
-    Rotation rotate = Rotation::Ccw90;  ///< copied into every Frame
-    SceneParams scene;
+    std::uint32_t width = 1280;             ///< rendered columns, 1..scene->max_side()
+    std::uint32_t height = 1024;            ///< rendered rows, 1..scene->max_side()
+    Rotation rotate = Rotation::Ccw90;      ///< copied into every Frame
+    std::shared_ptr<const SimScene> scene;  ///< what it sees; required, shared by cameras
 };
 
 class SimCamera final : public Camera {

@@ -1,0 +1,34 @@
+#include "app/rendered_scene.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fg {
+
+namespace {
+
+SceneParams checked(SceneParams p) {
+    if (!(p.fov_deg > 0 && p.fov_deg <= 360))
+        throw std::invalid_argument("sim scene: fov_deg = " + std::to_string(p.fov_deg) +
+                                    ", allowed (0, 360]");
+    return p;
+}
+
+}  // namespace
+
+RenderedScene::RenderedScene(SceneParams params) : params_(checked(std::move(params))) {}
+
+void RenderedScene::render(double heading_deg, PixelFormat fmt, std::uint32_t w, std::uint32_t h,
+                           std::vector<std::uint8_t>& pixels) const {
+    render_scene(params_, heading_deg, fmt, w, h, pixels);
+}
+
+std::shared_ptr<const SimScene> make_rendered_scene(const Config::Sim& sim) {
+    SceneParams p;
+    p.fov_deg = sim.fov_deg;
+    p.smoke_bearing_deg = sim.smoke_bearing_deg;
+    return std::make_shared<RenderedScene>(p);
+}
+
+}  // namespace fg

@@ -1,0 +1,25 @@
+# ctest build.install: `cmake --install` into a fresh prefix, then every
+# installed program runs (--version) and the demo image is in place.
+file(REMOVE_RECURSE ${PREFIX})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cmake --install failed (${rc}):\n${out}")
+endif()
+foreach(program firegimbal firegimbal-sim firegimbalctl)
+    set(path ${PREFIX}/${BINDIR}/${program})
+    if(NOT EXISTS ${path})
+        message(FATAL_ERROR "not installed: ${path}")
+    endif()
+endforeach()
+foreach(program firegimbal firegimbal-sim)
+    execute_process(COMMAND ${PREFIX}/${BINDIR}/${program} --version
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE version)
+    if(NOT rc EQUAL 0 OR NOT version MATCHES "^${program} [0-9]+\\.[0-9]+\\.[0-9]+")
+        message(FATAL_ERROR "${program} --version: exit ${rc}, '${version}'")
+    endif()
+endforeach()
+if(NOT EXISTS ${PREFIX}/${DATADIR}/firegimbal/test_smoke.jxl)
+    message(FATAL_ERROR "not installed: ${PREFIX}/${DATADIR}/firegimbal/test_smoke.jxl")
+endif()
+file(REMOVE_RECURSE ${PREFIX})
