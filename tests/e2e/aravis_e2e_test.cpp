@@ -9,101 +9,84 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/support/fake_camera.hpp"
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
 #include "tests/support/net_namespace.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
-
-const std::string kPrefix = "GGS/FWT/T01/";
 const std::vector<std::pair<std::string, std::string>> kCameras = {
     {"RGB", "127.0.0.2"}, {"ACR", "127.0.0.3"}, {"NIR", "127.0.0.4"}, {"SWIR", "127.0.0.5"}};
 
 const auto* const kNetns = ::testing::AddGlobalTestEnvironment(
     new NetNamespaceEnvironment({"127.0.0.2", "127.0.0.3", "127.0.0.4", "127.0.0.5"}));
 
-std::string config(const fs::path& storage, const std::string& uri) {
-    std::ostringstream c;
-    c << "[tower]\nname = T01\n"
-      << "[capture]\ninterval_s = 2\nsettle_frames = 2\ntrigger_spacing_ms = 150\n"
-      << "[storage]\nroot = " << storage.string() << "\n"
-      << "[jxl]\nworkers = 2\n"
-      << "[mqtt]\nuri = " << uri << "\nstatus_interval_s = 1\n"
-      << "[sim]\nslew_deg_s = 360\naccel_deg_s2 = 2000\nsettle_ms = 50\n";
-    for (const auto& [name, address] : kCameras)
-        c << "[camera." << name << "]\nbackend = aravis\ndevice_id = " << address
-          << "\npixel_format = Mono8\nwidth = 2464\nheight = 2056\npacket_size = 8000\n"
-          << "reopen_max_s = 1\n";
-    return c.str();
+// Full-size Mono8 frames from every camera, two encoder workers, a cycle every 2 s.
+void configure(TowerConfig& c) {
+    c.set("capture", "interval_s", 2LL)
+        .set("capture", "settle_frames", 2LL)
+        .set("capture", "trigger_spacing_ms", 150LL)
+        .set("jxl", "workers", 2LL)
+        .remove("mqtt", "reconnect_max_s")
+        .set("sim", "slew_deg_s", 360LL)
+        .set("sim", "accel_deg_s2", 2000LL)
+        .set("sim", "settle_ms", 50LL)
+        .cameras({}, 0, 0);
+    for (const auto& [name, address] : kCameras) {
+        const std::string s = "camera." + name;
+        c.set(s, "backend", "aravis").set(s, "device_id", address).set(s, "pixel_format", "Mono8");
+        c.set(s, "width", 2464LL).set(s, "height", 2056LL).set(s, "packet_size", 8000LL);
+        c.set(s, "reopen_max_s", 1LL);
+    }
 }
 
-class AravisE2E : public ::testing::Test {
+class AravisE2E : public TowerTest {
   protected:
+    AravisE2E() : TowerTest(Options{.dir_prefix = "fg-aravis-e2e"}) {}
+
     void SetUp() override {
         for (const auto& [name, address] : kCameras) {
             fakes_.emplace_back(address, "FG-" + name, project_genicam(),
                                 dir_.path() / ("fake-" + name + ".log"));
             fakes_.back().start();
         }
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "#");
-        write_file(dir_.path() / "fg.ini", config(storage(), broker_.uri()));
+        TowerTest::SetUp();
+        configure(tower_.config());
     }
-    fs::path storage() const { return dir_.path() / "images"; }
+    fs::path storage() const { return tower_.storage(); }
 
     // CamEvents received so far, per camera.
     std::map<std::string, std::vector<Json>> events() const {
         std::map<std::string, std::vector<Json>> by_camera;
         for (const auto& m : probe_.messages()) {
-            if (m.topic != kPrefix + "CamEvent") continue;
+            if (m.topic != topic("CamEvent")) continue;
             Json e = Json::parse(m.payload);
             by_camera[e["camera"].get<std::string>()].push_back(e);
         }
         return by_camera;
     }
-    std::optional<Json> wait_status(const std::function<bool(const Json&)>& pred,
-                                    std::chrono::milliseconds timeout) {
-        auto m = probe_.wait_for(
-            [&](const Received& r) {
-                return r.topic == kPrefix + "Status" && pred(Json::parse(r.payload));
-            },
-            timeout);
-        if (!m) return std::nullopt;
-        return Json::parse(m->payload);
+    std::optional<Json> wait_status(const JsonPred& pred, std::chrono::milliseconds timeout) {
+        return fg::test::wait_status(probe_, pred, timeout);
     }
 
-    TempDir dir_{"fg-aravis-e2e"};
     std::vector<FakeCamera> fakes_;
-    Mosquitto broker_;
-    MqttProbe probe_;
 };
 
 TEST_F(AravisE2E, FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill) {
-    auto daemon = Process::spawn({bin_path("firegimbal"), "--sim", "-c",
-                                  (dir_.path() / "fg.ini").string(), "--log-level", "debug"},
-                                 dir_.path() / "firegimbal.log");
+    auto& daemon = tower_.start();
     auto each_has = [&](std::size_t n) {
         auto ev = events();
         for (const auto& [name, a] : kCameras)
             if (ev[name].size() < n) return false;
         return true;
     };
-    ASSERT_TRUE(wait_until([&] { return each_has(2); }, 90s))
-        << read_file(dir_.path() / "firegimbal.log");
+    ASSERT_TRUE(wait_until([&] { return each_has(2); }, 90s)) << tower_.log();
 
     // Every announced frame is complete on disk, in its camera's folder, rotated.
     for (const auto& [name, list] : events()) {
@@ -155,8 +138,7 @@ TEST_F(AravisE2E, FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
         << "no SWIR frame after the restart";
     EXPECT_TRUE(daemon.running()) << "the daemon was not restarted";
 
-    daemon.signal(SIGTERM);
-    EXPECT_EQ(daemon.wait_exit(20s), 0);
+    tower_.stop();
 }
 
 }  // namespace

@@ -11,30 +11,16 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <utility>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
-
-const std::string kPrefix = "GGS/FWT/T01/";
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1))
-        ++n;
-    return n;
-}
 
 void run(const std::vector<std::string>& argv, const fs::path& log) {
     auto p = Process::spawn(argv, log);
@@ -70,39 +56,25 @@ struct Pki {
     std::string key(const std::string& name) const { return (dir / (name + ".key")).string(); }
 };
 
-class Tower {
+// One small camera, a cycle a second, fast reconnects; `mqtt` says which
+// broker and how to log in.
+class Tower : public TowerUnderTest {
   public:
-    explicit Tower(const fs::path& dir) : dir_(dir) {}
+    using TowerUnderTest::TowerUnderTest;
 
-    void write_config(const std::string& mqtt_lines) {
-        std::ostringstream c;
-        c << "[tower]\nname = T01\n"
-          << "[capture]\ninterval_s = 1\nsettle_frames = 0\ntrigger_spacing_ms = 0\n"
-          << "[storage]\nroot = " << (dir_ / "images").string() << "\n"
-          << "[mqtt]\nstatus_interval_s = 1\nreconnect_max_s = 1\nreconnect_min_s = 0.2\n"
-          << mqtt_lines << "[sim]\nsettle_ms = 20\n"
-          << "[camera.RGB]\nwidth = 64\nheight = 48\n";
-        write_file(dir_ / "firegimbal.ini", c.str());
+    void write_config(const std::vector<std::pair<std::string, std::string>>& mqtt) {
+        config() = TowerConfig::simulated(storage(), "")
+                       .set("capture", "interval_s", 1LL)
+                       .set("capture", "trigger_spacing_ms", 0LL)
+                       .set("mqtt", "reconnect_min_s", 0.2)
+                       .remove("sim", "slew_deg_s")
+                       .remove("sim", "accel_deg_s2")
+                       .set("sim", "settle_ms", 20LL)
+                       .cameras({"RGB"}, 64, 48);
+        for (const auto& [key, value] : mqtt)
+            config().set("mqtt", key, value);
     }
-    void start() {
-        process_ = Process::spawn(
-            {bin_path("firegimbal"), "--sim", "-c", (dir_ / "firegimbal.ini").string()},
-            log_path());
-    }
-    void stop() {
-        process_.signal(SIGTERM);
-        EXPECT_EQ(process_.wait_exit(20s), 0) << log();
-    }
-    fs::path log_path() const { return dir_ / "firegimbal.log"; }
-    std::string log() const { return read_file(log_path()); }
-    bool log_shows(const std::string& text, std::size_t times = 1,
-                   std::chrono::milliseconds timeout = 20s) const {
-        return wait_until([&] { return count_of(log(), text) >= times; }, timeout);
-    }
-
-  private:
-    fs::path dir_;
-    Process process_;
+    void start() { TowerUnderTest::start(Launch().quiet()); }
 };
 
 TEST(BrokerAuth, WrongPasswordIsReportedEachTimeAndInTheNextStatusRightOneWorks) {
@@ -127,29 +99,24 @@ TEST(BrokerAuth, WrongPasswordIsReportedEachTimeAndInTheNextStatusRightOneWorks)
     const fs::path pw = dir.path() / "tower.pw";
     write_file(pw, "wrong-pw\n");
     Tower tower(dir.path());
-    tower.write_config("uri = " + broker.uri() +
-                       "\nusername = T01\npassword_file = " + pw.string() + "\n");
+    tower.write_config(
+        {{"uri", broker.uri()}, {"username", "T01"}, {"password_file", pw.string()}});
     tower.start();
     // Refused again and again: logged every time, not only the first.
     // mosquitto 2.0 answers a wrong password with "not authorized" (CONNACK 5).
     ASSERT_TRUE(tower.log_shows("not authorized) (attempt 2)")) << tower.log();
 
     write_file(pw, "right-pw\n");  // re-read on the next attempt
-    auto status = station.wait_for(
-        [](const Received& r) {
-            if (r.topic != kPrefix + "Status") return false;
-            const auto j = Json::parse(r.payload, nullptr, false);
-            return !j.is_discarded() && j.at("broker").at("connected") == true;
-        },
-        20s);
+    auto status = wait_status(
+        station, [](const Json& j) { return j.at("broker").at("connected") == true; }, 20s);
     ASSERT_TRUE(status) << tower.log();
-    const auto b = Json::parse(status->payload).at("broker");
+    const auto b = status->at("broker");
     EXPECT_NE(b.at("last_error").get<std::string>().find("refused: not authorized"),
               std::string::npos)
         << b;
     EXPECT_GE(b.at("failed_connects").get<int>(), 2);
     EXPECT_TRUE(b.at("last_error_at").is_number());
-    EXPECT_TRUE(station.wait_for(MqttProbe::on_topic(kPrefix + "CamEvent"), 30s)) << tower.log();
+    EXPECT_TRUE(station.wait_for(MqttProbe::on_topic(topic("CamEvent")), 30s)) << tower.log();
     tower.stop();
 
     // The ACL: T01's login cannot publish into another tower's topics. The
@@ -158,8 +125,8 @@ TEST(BrokerAuth, WrongPasswordIsReportedEachTimeAndInTheNextStatusRightOneWorks)
     as_tower.set_credentials("T01", "right-pw");
     as_tower.connect(broker.uri());
     as_tower.publish("GGS/FWT/T02/ControlCode", "1");
-    as_tower.publish(kPrefix + "AclCheck", "x");
-    ASSERT_TRUE(station.wait_for(MqttProbe::on_topic(kPrefix + "AclCheck"), 5s));
+    as_tower.publish(topic("AclCheck"), "x");
+    ASSERT_TRUE(station.wait_for(MqttProbe::on_topic(topic("AclCheck")), 5s));
     for (const auto& m : station.messages())
         EXPECT_NE(m.topic, "GGS/FWT/T02/ControlCode");
 }
@@ -196,51 +163,52 @@ TEST_F(BrokerTls, ConnectsWithTheCaAndAClientCertificate) {
     station.set_ca_file(pki_.crt("ca"));
     station.set_client_cert(pki_.crt("client"), pki_.key("client"));
     station.connect(uri(*broker));
-    station.subscribe(kPrefix + "#");
+    station.subscribe(topic("#"));
 
     Tower tower(dir_.path());
-    tower.write_config("uri = " + uri(*broker) + "\nca_file = " + pki_.crt("ca") +
-                       "\ncert_file = " + pki_.crt("client") +
-                       "\nkey_file = " + pki_.key("client") + "\n");
+    tower.write_config({{"uri", uri(*broker)},
+                        {"ca_file", pki_.crt("ca")},
+                        {"cert_file", pki_.crt("client")},
+                        {"key_file", pki_.key("client")}});
     tower.start();
-    ASSERT_TRUE(station.wait_for(MqttProbe::message_is(kPrefix + "Availability", "online"), 20s))
+    ASSERT_TRUE(station.wait_for(MqttProbe::message_is(topic("Availability"), "online"), 20s))
         << tower.log();
-    EXPECT_TRUE(station.wait_for(MqttProbe::on_topic(kPrefix + "CamEvent"), 30s)) << tower.log();
+    EXPECT_TRUE(station.wait_for(MqttProbe::on_topic(topic("CamEvent")), 30s)) << tower.log();
+    tower.stop();
+}
+
+// The tower tries `uri` trusting `ca`: every attempt fails, the log says why, it never connects.
+void expect_tls_refused(const fs::path& dir, const std::string& uri, const std::string& ca,
+                        const std::string& why) {
+    Tower tower(dir);
+    tower.write_config({{"uri", uri}, {"ca_file", ca}});
+    tower.start();
+    ASSERT_TRUE(tower.log_shows("cannot connect to " + uri)) << tower.log();
+    EXPECT_TRUE(tower.log_shows("TLS: " + why)) << tower.log();
+    EXPECT_EQ(count_of(tower.log(), "MQTT: connected"), 0u) << tower.log();
     tower.stop();
 }
 
 TEST_F(BrokerTls, AWrongCaFailsWithAClearError) {
     auto broker = tls_broker(false);
-    Tower tower(dir_.path());
-    tower.write_config("uri = " + uri(*broker) + "\nca_file = " + pki_.crt("other-ca") + "\n");
-    tower.start();
-    ASSERT_TRUE(tower.log_shows("cannot connect to " + uri(*broker))) << tower.log();
-    EXPECT_TRUE(tower.log_shows("TLS: the broker's certificate is not trusted by ca_file '" +
-                                pki_.crt("other-ca") + "'"))
-        << tower.log();
-    EXPECT_EQ(count_of(tower.log(), "MQTT: connected"), 0u) << tower.log();
-    tower.stop();
+    expect_tls_refused(
+        dir_.path(), uri(*broker), pki_.crt("other-ca"),
+        "the broker's certificate is not trusted by ca_file '" + pki_.crt("other-ca") + "'");
 }
 
 TEST_F(BrokerTls, AHostNameTheCertificateDoesNotNameFails) {
     auto broker = tls_broker(false);
-    Tower tower(dir_.path());
     // The certificate names `localhost` only; 127.0.0.1 reaches the same broker.
-    tower.write_config("uri = " + uri(*broker, "127.0.0.1") + "\nca_file = " + pki_.crt("ca") +
-                       "\n");
-    tower.start();
-    ASSERT_TRUE(tower.log_shows("cannot connect to " + uri(*broker, "127.0.0.1"))) << tower.log();
-    EXPECT_TRUE(tower.log_shows("TLS: the broker's certificate does not name host '127.0.0.1'"))
-        << tower.log();
-    EXPECT_EQ(count_of(tower.log(), "MQTT: connected"), 0u) << tower.log();
-    tower.stop();
+    expect_tls_refused(dir_.path(), uri(*broker, "127.0.0.1"), pki_.crt("ca"),
+                       "the broker's certificate does not name host '127.0.0.1'");
 }
 
 TEST_F(BrokerTls, VerifyHostnameFalseAcceptsTheMismatchedName) {
     auto broker = tls_broker(false);
     Tower tower(dir_.path());
-    tower.write_config("uri = " + uri(*broker, "127.0.0.1") + "\nca_file = " + pki_.crt("ca") +
-                       "\nverify_hostname = false\n");
+    tower.write_config({{"uri", uri(*broker, "127.0.0.1")},
+                        {"ca_file", pki_.crt("ca")},
+                        {"verify_hostname", "false"}});
     tower.start();
     EXPECT_TRUE(tower.log_shows("MQTT: connected")) << tower.log();
     tower.stop();

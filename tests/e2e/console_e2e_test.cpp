@@ -11,20 +11,14 @@
 
 #include <csignal>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-const std::string kPrefix = "GGS/FWT/T01/";
 
 // An owned descriptor.
 class Fd {
@@ -105,62 +99,39 @@ void type(int fd, const std::string& line) {
     ASSERT_EQ(::write(fd, s.data(), s.size()), static_cast<ssize_t>(s.size()));
 }
 
-class ConsoleE2E : public ::testing::Test {
+class ConsoleE2E : public TowerTest {
   protected:
+    ConsoleE2E() : TowerTest(Options{.dir_prefix = "fg-console"}) {}
+
     void SetUp() override {
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "#");
-        std::ostringstream c;
-        c << "[tower]\nname = T01\n"
-          << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
-          << "[storage]\nroot = " << (dir_.path() / "images").string() << "\n"
-          << "[mqtt]\nuri = " << broker_.uri() << "\nstatus_interval_s = 1\n"
-          << "[sim]\nslew_deg_s = 180\naccel_deg_s2 = 720\nsettle_ms = 50\n"
-          << "[camera.RGB]\nwidth = 64\nheight = 48\n";
-        write_file(config(), c.str());
+        TowerTest::SetUp();
+        tower_.config()
+            .remove("mqtt", "reconnect_max_s")
+            .set("sim", "settle_ms", 50LL)
+            .cameras({"RGB"}, 64, 48);
     }
 
-    fs::path config() const { return dir_.path() / "firegimbal.ini"; }
-    fs::path log() const { return dir_.path() / "firegimbal.log"; }
-    std::string log_text() const { return read_file(log()); }
+    std::string log_text() const { return tower_.log(); }
 
-    Process start(const Process::Stdio& stdio) {
-        return Process::spawn_with_stdio(
-            {bin_path("firegimbal"), "--sim", "-c", config().string(), "--log-level", "debug"},
-            stdio, log());
+    Process& start(const Process::Stdio& stdio) {
+        return tower_.start(TowerUnderTest::Launch().on(stdio));
     }
 
     bool log_says(const std::string& text, std::chrono::milliseconds timeout) {
-        return wait_until([&] { return log_text().find(text) != std::string::npos; }, timeout);
+        return tower_.log_shows(text, 1, timeout);
     }
 
     // The daemon works without a console: a CamEvent arrives, then SIGTERM exits 0.
     void expect_runs_and_stops(Process& daemon) {
-        ASSERT_TRUE(probe_.wait_for(MqttProbe::on_topic(kPrefix + "CamEvent"), 30s)) << log_text();
+        ASSERT_TRUE(probe_.wait_for(MqttProbe::on_topic(topic("CamEvent")), 30s)) << log_text();
         EXPECT_TRUE(daemon.running());
-        daemon.signal(SIGTERM);
-        EXPECT_EQ(daemon.wait_exit(20s), 0) << log_text();
+        tower_.stop();
     }
-
-    std::optional<Received> wait_status(const std::function<bool(const nlohmann::json&)>& pred) {
-        return probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "Status") return false;
-                const auto j = nlohmann::json::parse(r.payload, nullptr, false);
-                return !j.is_discarded() && pred(j);
-            },
-            15s);
-    }
-
-    TempDir dir_{"fg-console"};
-    Mosquitto broker_;
-    MqttProbe probe_;
 };
 
 TEST_F(ConsoleE2E, SessionOnATerminal) {
     Pty pty;
-    auto daemon = start({pty.slave.get(), pty.slave.get()});
+    auto& daemon = start({pty.slave.get(), pty.slave.get()});
     pty.slave.reset();  // the daemon holds it now; EIO on the master once it exits
     Reader out(pty.master.get());
 
@@ -174,9 +145,11 @@ TEST_F(ConsoleE2E, SessionOnATerminal) {
     ASSERT_TRUE(out.wait_for("mode point, target 200.00 deg", 10s)) << out.seen();
     ASSERT_TRUE(out.wait_for("last error:", 5s)) << out.seen();
     // It took effect through Daemon::execute: the published Status says so too.
-    EXPECT_TRUE(wait_status([](const nlohmann::json& j) {
-        return j.at("mode") == "point" && j.at("target_heading") == 200.0;
-    })) << log_text();
+    EXPECT_TRUE(wait_status(
+        probe_,
+        [](const Json& j) { return j.at("mode") == "point" && j.at("target_heading") == 200.0; },
+        15s))
+        << log_text();
 
     type(pty.master.get(), "jump 20");
     ASSERT_TRUE(out.wait_for("error: unknown command 'jump': allowed: status, point HDG", 10s))
@@ -199,7 +172,7 @@ TEST_F(ConsoleE2E, SessionOnATerminal) {
     type(pty.master.get(), "quit");
     EXPECT_EQ(daemon.wait_exit(20s), 0) << log_text();
     // Shut down as on SIGTERM: the retained Availability says offline.
-    EXPECT_TRUE(probe_.wait_for(MqttProbe::message_is(kPrefix + "Availability", "offline"), 5s));
+    EXPECT_TRUE(probe_.wait_for(MqttProbe::message_is(topic("Availability"), "offline"), 5s));
 }
 
 TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
@@ -208,7 +181,7 @@ TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
     ASSERT_EQ(::pipe2(in, O_CLOEXEC), 0);
     ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
     Fd in_read(in[0]), in_write(in[1]), out_read(out[0]), out_write(out[1]);
-    auto daemon = start({in_read.get(), out_write.get()});
+    auto& daemon = start({in_read.get(), out_write.get()});
     in_read.reset();
     out_write.reset();
     Reader answers(out_read.get());
@@ -226,14 +199,14 @@ TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
 
 TEST_F(ConsoleE2E, StdinOnDevNullRunsWithoutAConsole) {
     Fd null_in(::open("/dev/null", O_RDONLY | O_CLOEXEC));
-    auto daemon = start({null_in.get(), Process::Stdio::kClosed});
+    auto& daemon = start({null_in.get(), Process::Stdio::kClosed});
     ASSERT_TRUE(log_says("console off: stdin is a device that is not a terminal", 15s))
         << log_text();
     expect_runs_and_stops(daemon);
 }
 
 TEST_F(ConsoleE2E, StdinClosedRunsWithoutAConsole) {
-    auto daemon = start({Process::Stdio::kClosed, Process::Stdio::kClosed});
+    auto& daemon = start({Process::Stdio::kClosed, Process::Stdio::kClosed});
     ASSERT_TRUE(log_says("console off: stdin is closed", 15s)) << log_text();
     expect_runs_and_stops(daemon);
 }

@@ -6,69 +6,41 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-#include <sstream>
-
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
-using Json = nlohmann::json;
-namespace fs = std::filesystem;
 
-const std::string kPrefix = "GGS/FWT/T01/";
-
-// One cycle at start, then (interval 1 h) only when control changes or a
-// capture is asked for: every cycle in the test is one the test caused.
-std::string control_config(const fs::path& storage, const std::string& uri) {
-    std::ostringstream c;
-    c << "[tower]\nname = T01\n"
-      << "[capture]\ninterval_s = 3600\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
-      << "[storage]\nroot = " << storage.string() << "\n"
-      << "[mqtt]\nuri = " << uri << "\nstatus_interval_s = 1\nreconnect_max_s = 1\n"
-      << "[sim]\nslew_deg_s = 360\naccel_deg_s2 = 1440\nsettle_ms = 50\n";
-    for (const char* cam : {"RGB", "NIR"})
-        c << "[camera." << cam << "]\nwidth = 160\nheight = 120\n";
-    return c.str();
-}
-
-std::optional<Json> parsed(const Received& r) {
-    auto j = Json::parse(r.payload, nullptr, false);
-    if (j.is_discarded()) return std::nullopt;
-    return j;
-}
-
-class ControlE2E : public ::testing::Test {
+class ControlE2E : public TowerTest {
   protected:
+    ControlE2E()
+        : TowerTest(Options{.broker = {.persistence = true, .extra_config = {}},
+                            .connect_probe = true,
+                            .dir_prefix = "fg-e2e-control"}) {}
+
+    // One cycle at start, then (interval 1 h) only when control changes or a
+    // capture is asked for: every cycle in the test is one the test caused.
     void SetUp() override {
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "#");
-        write_file(dir_.path() / "firegimbal.ini",
-                   control_config(dir_.path() / "images", broker_.uri()));
+        TowerTest::SetUp();
+        tower_.config()
+            .set("capture", "interval_s", 3600LL)
+            .set("sim", "slew_deg_s", 360LL)
+            .set("sim", "accel_deg_s2", 1440LL)
+            .set("sim", "settle_ms", 50LL);
     }
 
     void start_daemon() {
-        daemon_ =
-            Process::spawn({bin_path("firegimbal"), "--sim", "-c",
-                            (dir_.path() / "firegimbal.ini").string(), "--log-level", "debug"},
-                           log_path());
-        ASSERT_TRUE(probe_.wait_for(MqttProbe::message_is(kPrefix + "Availability", "online"), 15s))
-            << log();
+        tower_.start();
+        ASSERT_TRUE(wait_online(probe_, 15s)) << log();
     }
 
-    fs::path log_path() const { return dir_.path() / "firegimbal.log"; }
-    std::string log() const { return read_file(log_path()); }
+    std::string log() const { return tower_.log(); }
 
     // Sends `payload` on Command and returns the first CommandAck after it.
     Json command(const std::string& payload, bool retain = false) {
-        probe_.clear();
-        probe_.publish(kPrefix + "Command", payload, 1, retain);
-        auto ack = probe_.wait_for(MqttProbe::on_topic(kPrefix + "CommandAck"), 10s);
+        auto ack = send_command(probe_, payload, retain);
         if (!ack) {
             ADD_FAILURE() << "no CommandAck for " << payload << "\n" << log();
             return Json::object();
@@ -81,53 +53,22 @@ class ControlE2E : public ::testing::Test {
         EXPECT_EQ(command(payload), Json({{"id", id}, {"ok", true}})) << payload;
     }
 
-    // The next Status published from now on for which pred holds.
-    std::optional<Json> status_where(const std::function<bool(const Json&)>& pred,
-                                     std::chrono::milliseconds timeout = 10s) {
-        auto m = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "Status") return false;
-                auto j = parsed(r);
-                return j && pred(*j);
-            },
-            timeout);
-        return m ? parsed(*m) : std::nullopt;
-    }
-
     // The tower's state now: the next Status published (at least every second).
     Json fresh_status() {
         probe_.clear();
-        auto s = status_where([](const Json&) { return true; });
+        auto s = wait_status(probe_, [](const Json&) { return true; });
         if (!s) ADD_FAILURE() << "no Status\n" << log();
         return s.value_or(Json::object());
     }
 
     void expect_mode(const std::string& mode, const Json& target) {
-        auto s = status_where([&](const Json& j) {
+        auto s = wait_status(probe_, [&](const Json& j) {
             return j.at("mode") == mode && j.at("target_heading") == target;
         });
         EXPECT_TRUE(s) << "no Status with mode " << mode << ", target " << target << "; now "
                        << fresh_status().dump() << "\n"
                        << log();
     }
-
-    // A CamEvent received from now on for which pred holds.
-    std::optional<Json> event_where(const std::function<bool(const Json&)>& pred,
-                                    std::chrono::milliseconds timeout = 30s) {
-        auto m = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "CamEvent") return false;
-                auto j = parsed(r);
-                return j && pred(*j);
-            },
-            timeout);
-        return m ? parsed(*m) : std::nullopt;
-    }
-
-    TempDir dir_{"fg-e2e-control"};
-    Mosquitto broker_{Mosquitto::Options{.persistence = true, .extra_config = {}}};
-    MqttProbe probe_;
-    Process daemon_;
 };
 
 TEST_F(ControlE2E, EveryCommandTakesEffectAndIsAcknowledged) {
@@ -136,22 +77,23 @@ TEST_F(ControlE2E, EveryCommandTakesEffectAndIsAcknowledged) {
     expect_mode("point", 200.0);
     // Both cameras capture at the new heading (degrees x 10).
     for (const char* cam : {"RGB", "NIR"}) {
-        ASSERT_TRUE(event_where([&](const Json& e) {
-            return e.at("camera") == cam && e.at("heading") == 2000;
-        })) << cam
-            << "\n"
+        ASSERT_TRUE(wait_event(
+            probe_,
+            [&](const Json& e) { return e.at("camera") == cam && e.at("heading") == 2000; }))
+            << cam << "\n"
             << log();
     }
-    const auto pointed = event_where([](const Json& e) { return e.at("heading") == 2000; });
+    const auto pointed = wait_event(probe_, [](const Json& e) { return e.at("heading") == 2000; });
     ASSERT_TRUE(pointed);
     const std::uint64_t cycle = pointed->at("cycle");
 
     expect_ok(R"({"cmd":"pause","id":3})", 3);
     expect_mode("pause", nullptr);
     // Paused with a one-hour interval: only `capture` can start cycle + 1.
-    EXPECT_FALSE(event_where([&](const Json& e) { return e.at("cycle") > cycle; }, 0ms));
+    EXPECT_FALSE(wait_event(
+        probe_, [&](const Json& e) { return e.at("cycle") > cycle; }, 0ms));
     expect_ok(R"({"cmd":"capture","id":"c1"})", "c1");
-    const auto captured = event_where([&](const Json& e) { return e.at("cycle") > cycle; });
+    const auto captured = wait_event(probe_, [&](const Json& e) { return e.at("cycle") > cycle; });
     ASSERT_TRUE(captured) << log();
     EXPECT_EQ(captured->at("cycle"), cycle + 1);
     expect_mode("pause", nullptr);
@@ -243,8 +185,8 @@ TEST_F(ControlE2E, BadControlCodeAndTargetHdgChangeNothingAndStatusSaysWhy) {
     };
     for (const auto& [leaf, payload, error_part] : bad) {
         probe_.clear();
-        probe_.publish(kPrefix + leaf, payload);
-        auto s = status_where([&](const Json& j) {
+        probe_.publish(topic(leaf), payload);
+        auto s = wait_status(probe_, [&](const Json& j) {
             return j.at("last_error").is_string() &&
                    j.at("last_error").get<std::string>().find(error_part) != std::string::npos;
         });
@@ -257,22 +199,21 @@ TEST_F(ControlE2E, BadControlCodeAndTargetHdgChangeNothingAndStatusSaysWhy) {
         EXPECT_EQ(s->at("target_heading"), 123.4) << leaf << " = " << payload;
     }
     // The plain topics still work: desired state, applied once.
-    probe_.publish(kPrefix + "TargetHDG", "45.5");
+    probe_.publish(topic("TargetHDG"), "45.5");
     expect_mode("point", 45.5);
-    probe_.publish(kPrefix + "ControlCode", "0");
+    probe_.publish(topic("ControlCode"), "0");
     expect_mode("sweep", nullptr);
 }
 
 TEST_F(ControlE2E, RetainedCommandIsNeverRunAndRetainedControlIsNotReappliedOnReconnect) {
     // Standing orders and a retained one-shot command, all there before the tower.
-    probe_.publish(kPrefix + "TargetHDG", "45", 1, true);
-    probe_.publish(kPrefix + "ControlCode", "1", 1, true);
-    probe_.publish(kPrefix + "Command", R"({"cmd":"point","heading":300,"id":"r1"})", 1, true);
+    probe_.publish(topic("TargetHDG"), "45", 1, true);
+    probe_.publish(topic("ControlCode"), "1", 1, true);
+    probe_.publish(topic("Command"), R"({"cmd":"point","heading":300,"id":"r1"})", 1, true);
     start_daemon();
     auto refusal = probe_.wait_for(
         [](const Received& r) {
-            return r.topic == kPrefix + "CommandAck" &&
-                   r.payload.find("\"r1\"") != std::string::npos;
+            return r.topic == topic("CommandAck") && r.payload.find("\"r1\"") != std::string::npos;
         },
         10s);
     ASSERT_TRUE(refusal) << log();
@@ -282,6 +223,10 @@ TEST_F(ControlE2E, RetainedCommandIsNeverRunAndRetainedControlIsNotReappliedOnRe
               std::string::npos)
         << ack;
     expect_mode("point", 45.0);  // the standing order, not the retained command
+    // The refusal is counted in Status.
+    EXPECT_TRUE(wait_status(probe_, [](const Json& j) {
+        return j.at("counters").at("commands_refused").get<int>() >= 1;
+    })) << fresh_status().dump();
 
     expect_ok(R"({"cmd":"sweep","id":"s1"})", "s1");
     expect_mode("sweep", nullptr);
@@ -292,16 +237,16 @@ TEST_F(ControlE2E, RetainedCommandIsNeverRunAndRetainedControlIsNotReappliedOnRe
     broker_.start();
     MqttProbe station;
     station.connect(broker_.uri());
-    station.subscribe(kPrefix + "#");
+    station.subscribe(topic("#"));
     // A live (not retained) Status: the tower is back.
     ASSERT_TRUE(station.wait_for(
-        [](const Received& r) { return r.topic == kPrefix + "Status" && !r.retained; }, 20s))
+        [](const Received& r) { return r.topic == topic("Status") && !r.retained; }, 20s))
         << log();
     // Any ack of the retained command is a refusal again (whether the broker
     // resends it depends on the session; it must never run).
     if (auto again = station.wait_for(
             [](const Received& r) {
-                return r.topic == kPrefix + "CommandAck" &&
+                return r.topic == topic("CommandAck") &&
                        r.payload.find("\"r1\"") != std::string::npos;
             },
             3s)) {
@@ -310,7 +255,7 @@ TEST_F(ControlE2E, RetainedCommandIsNeverRunAndRetainedControlIsNotReappliedOnRe
     // Two more Status publishes (1 s apart): the redelivered messages are handled by then.
     for (int i = 0; i < 2; ++i) {
         station.clear();
-        auto s = station.wait_for(MqttProbe::on_topic(kPrefix + "Status"), 5s);
+        auto s = station.wait_for(MqttProbe::on_topic(topic("Status")), 5s);
         ASSERT_TRUE(s);
         EXPECT_EQ(Json::parse(s->payload).at("mode"), "sweep") << s->payload;
     }

@@ -16,65 +16,41 @@
 #include <csignal>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
 
-const std::string kPrefix = "GGS/FWT/T01/";
-
-class Delivery : public ::testing::Test {
+class Delivery : public TowerTest {
   protected:
-    void SetUp() override { broker_.start(); }
+    Delivery() : TowerTest(Options{.connect_probe = false, .dir_prefix = "fg-e2e-delivery"}) {}
 
-    void write_config(const std::string& mqtt_extra = {}) {
-        std::ostringstream c;
-        c << "[tower]\nname = T01\n"
-          << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
-          << "[storage]\nroot = " << storage().string() << "\n"
-          << "[mqtt]\nuri = " << broker_.uri() << "\nstatus_interval_s = 1\n"
-          << "reconnect_max_s = 1\nreconnect_min_s = 0.2\n"
-          << mqtt_extra << "[sim]\nslew_deg_s = 180\naccel_deg_s2 = 720\nsettle_ms = 100\n";
-        for (const char* cam : {"RGB", "NIR"})
-            c << "[camera." << cam << "]\nwidth = 160\nheight = 120\n";
-        write_file(dir_.path() / "firegimbal.ini", c.str());
+    void write_config(const std::function<void(TowerConfig&)>& mqtt_extra = {}) {
+        tower_.config().set("mqtt", "reconnect_min_s", 0.2);
+        if (mqtt_extra) mqtt_extra(tower_.config());
     }
 
-    void start_daemon() {
-        daemon_ =
-            Process::spawn({bin_path("firegimbal"), "--sim", "-c",
-                            (dir_.path() / "firegimbal.ini").string(), "--log-level", "debug"},
-                           log_path());
-    }
+    void start_daemon() { tower_.start(); }
 
-    void connect_station() {
-        station_.connect(broker_.uri());
-        station_.subscribe(kPrefix + "#");
-    }
+    void connect_station() { connect_probe(); }
 
     // Restarts the broker with the station subscribed before the daemon can
     // reconnect (see the top of the file).
     void restart_broker_with_station_first() {
-        daemon_.signal(SIGSTOP);
+        daemon().signal(SIGSTOP);
         broker_.start();
         connect_station();
-        daemon_.signal(SIGCONT);
+        daemon().signal(SIGCONT);
     }
 
-    fs::path storage() const { return dir_.path() / "images"; }
-    fs::path log_path() const { return dir_.path() / "firegimbal.log"; }
+    fs::path storage() const { return tower_.storage(); }
     fs::path journal() const { return storage() / ".outbox" / "outbox.journal"; }
-    std::string log() const { return read_file(log_path()); }
+    std::string log() const { return tower_.log(); }
 
     // Saved images, relative to the root ("RGB/<ms>.jxl"), oldest first.
     std::vector<std::string> saved() const {
@@ -96,17 +72,12 @@ class Delivery : public ::testing::Test {
         return wait_until([&] { return saved().size() >= n; }, timeout);
     }
 
-    bool wait_online(std::chrono::milliseconds timeout = 20s) {
-        return station_.wait_for(MqttProbe::message_is(kPrefix + "Availability", "online"), timeout)
-            .has_value();
-    }
-
     // CamEvents received so far, duplicates (same id) dropped as a station would.
     std::vector<Json> events() const {
         std::vector<Json> v;
         std::set<std::string> seen;
         for (const auto& r : station_.messages()) {
-            if (r.topic != kPrefix + "CamEvent") continue;
+            if (r.topic != topic("CamEvent")) continue;
             Json j = Json::parse(r.payload);
             if (seen.insert(j.at("id").get<std::string>()).second) v.push_back(std::move(j));
         }
@@ -117,7 +88,7 @@ class Delivery : public ::testing::Test {
         return station_
             .wait_for(
                 [&](const Received& r) {
-                    return r.topic == kPrefix + "CamEvent" &&
+                    return r.topic == topic("CamEvent") &&
                            r.payload.find("\"file\":\"" + file + "\"") != std::string::npos;
                 },
                 timeout)
@@ -143,23 +114,23 @@ class Delivery : public ::testing::Test {
         }
     }
 
-    void stop_daemon() {
-        daemon_.signal(SIGTERM);
-        EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
+    void stop_daemon() { tower_.stop(); }
+
+    // The station first, then the tower; back once it is online and has saved two frames.
+    void start_online(const std::function<void(TowerConfig&)>& mqtt_extra = {}) {
+        write_config(mqtt_extra);
+        connect_station();
+        start_daemon();
+        ASSERT_TRUE(wait_online(station_)) << log();
+        ASSERT_TRUE(wait_saved(2)) << log();
     }
 
-    TempDir dir_{"fg-e2e-delivery"};
-    Mosquitto broker_;
-    MqttProbe station_;
-    Process daemon_;
+    Process& daemon() { return tower_.process(); }
+    MqttProbe& station_ = probe_;  // the ground station
 };
 
 TEST_F(Delivery, BrokerKilledAndRestartedLosesNoCamEvent) {
-    write_config();
-    connect_station();
-    start_daemon();
-    ASSERT_TRUE(wait_online()) << log();
-    ASSERT_TRUE(wait_saved(2)) << log();
+    ASSERT_NO_FATAL_FAILURE(start_online());
 
     broker_.kill();
     ASSERT_TRUE(wait_saved(saved().size() + 4)) << log();  // captures go on
@@ -167,28 +138,20 @@ TEST_F(Delivery, BrokerKilledAndRestartedLosesNoCamEvent) {
 
     expect_all_announced(saved());
     expect_in_order();
-    auto status = station_.wait_for(
-        [](const Received& r) {
-            if (r.topic != kPrefix + "Status") return false;
-            const auto j = Json::parse(r.payload, nullptr, false);
-            return !j.is_discarded() && j.at("broker").at("connected") == true &&
-                   j.at("broker").at("reconnects").get<int>() >= 1;
-        },
-        10s);
-    ASSERT_TRUE(status) << log();
-    const auto s = Json::parse(status->payload);
-    EXPECT_TRUE(s.at("broker").at("disconnected_since").is_null());
-    EXPECT_FALSE(s.at("broker").at("last_error").is_null());
-    EXPECT_EQ(s.at("counters").at("events_dropped"), 0);
+    auto s = wait_status(station_, [](const Json& j) {
+        return j.at("broker").at("connected") == true &&
+               j.at("broker").at("reconnects").get<int>() >= 1;
+    });
+    ASSERT_TRUE(s) << log();
+    EXPECT_TRUE(s->at("broker").at("disconnected_since").is_null());
+    EXPECT_FALSE(s->at("broker").at("last_error").is_null());
+    EXPECT_EQ(s->at("counters").at("events_dropped"), 0);
     stop_daemon();
 }
 
 TEST_F(Delivery, BrokerFrozenPastKeepaliveThenKilledLosesNoCamEvent) {
-    write_config("keepalive_s = 5\n");
-    connect_station();
-    start_daemon();
-    ASSERT_TRUE(wait_online()) << log();
-    ASSERT_TRUE(wait_saved(2)) << log();
+    ASSERT_NO_FATAL_FAILURE(
+        start_online([](TowerConfig& c) { c.set("mqtt", "keepalive_s", 5LL); }));
 
     broker_.pause();  // TCP stays open; nothing is acknowledged
     // The daemon notices the silent link by the keep-alive (about 1.5-2.6 x 5 s).
@@ -206,11 +169,7 @@ TEST_F(Delivery, BrokerFrozenPastKeepaliveThenKilledLosesNoCamEvent) {
 }
 
 TEST_F(Delivery, DaemonKilledWhileBrokerDownDeliversAfterRestart) {
-    write_config();
-    connect_station();
-    start_daemon();
-    ASSERT_TRUE(wait_online()) << log();
-    ASSERT_TRUE(wait_saved(2)) << log();
+    ASSERT_NO_FATAL_FAILURE(start_online());
 
     broker_.kill();
     ASSERT_TRUE(wait_saved(saved().size() + 4)) << log();
@@ -223,8 +182,8 @@ TEST_F(Delivery, DaemonKilledWhileBrokerDownDeliversAfterRestart) {
                                [&](const auto& f) { return j.find(f) != std::string::npos; });
         },
         10s));
-    daemon_.signal(SIGKILL);
-    ASSERT_TRUE(daemon_.wait_exit(10s));
+    daemon().signal(SIGKILL);
+    ASSERT_TRUE(daemon().wait_exit(10s));
 
     broker_.start();
     connect_station();
@@ -237,34 +196,26 @@ TEST_F(Delivery, DaemonKilledWhileBrokerDownDeliversAfterRestart) {
 
 TEST_F(Delivery, PastTheOutboxBoundTheOldestAreDroppedAndCounted) {
     constexpr std::size_t kBound = 8;
-    write_config("outbox_max = " + std::to_string(kBound) + "\n");
+    write_config(
+        [&](TowerConfig& c) { c.set("mqtt", "outbox_max", static_cast<long long>(kBound)); });
     broker_.kill();  // down from the start
     start_daemon();
     ASSERT_TRUE(wait_saved(3 * kBound)) << log();
-    daemon_.signal(SIGSTOP);
+    daemon().signal(SIGSTOP);
     const std::vector<std::string> offline = saved();
     broker_.start();
     connect_station();
-    daemon_.signal(SIGCONT);
+    daemon().signal(SIGCONT);
 
     // Captures go on while it reconnects, so which of the newest survive
     // varies; what must hold: some do, at most kBound, never the oldest.
     const std::set<std::string> offline_set(offline.begin(), offline.end());
-    ASSERT_TRUE(station_.wait_for(
-        [&](const Received& r) {
-            if (r.topic != kPrefix + "CamEvent") return false;
-            return offline_set.count(Json::parse(r.payload).at("file").get<std::string>()) > 0;
-        },
-        30s))
-        << log();
-    const auto status = station_.wait_for(
-        [&](const Received& r) {
-            if (r.topic != kPrefix + "Status") return false;
-            const auto j = Json::parse(r.payload, nullptr, false);
-            return !j.is_discarded() && j.at("counters").at("events_dropped").get<std::size_t>() >=
-                                            offline.size() - kBound;
-        },
-        10s);
+    ASSERT_TRUE(wait_event(station_, [&](const Json& e) {
+        return offline_set.count(e.at("file").get<std::string>()) > 0;
+    })) << log();
+    const auto status = wait_status(station_, [&](const Json& j) {
+        return j.at("counters").at("events_dropped").get<std::size_t>() >= offline.size() - kBound;
+    });
     ASSERT_TRUE(status) << log();
     std::set<std::string> got;
     for (const auto& e : events())
@@ -274,7 +225,7 @@ TEST_F(Delivery, PastTheOutboxBoundTheOldestAreDroppedAndCounted) {
         delivered_offline += got.count(f);
     EXPECT_LE(delivered_offline, kBound);
     EXPECT_EQ(got.count(offline.front()), 0u) << "the oldest should have been dropped";
-    EXPECT_LE(Json::parse(status->payload).at("outbox_depth").get<std::size_t>(), kBound);
+    EXPECT_LE(status->at("outbox_depth").get<std::size_t>(), kBound);
     expect_in_order();
     stop_daemon();
 }

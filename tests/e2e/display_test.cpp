@@ -15,9 +15,8 @@
 #include <set>
 #include <sstream>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/scoped_env.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
@@ -25,20 +24,7 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-const std::string kPrefix = "GGS/FWT/T01/";
 const std::vector<std::string> kCameras = {"RGB", "ACR", "NIR"};
-
-std::string display_config(const fs::path& storage, const std::string& uri) {
-    std::ostringstream c;
-    c << "[tower]\nname = T01\n"
-      << "[capture]\ninterval_s = 0\nsettle_frames = 1\ntrigger_spacing_ms = 100\n"
-      << "[storage]\nroot = " << storage.string() << "\n"
-      << "[mqtt]\nuri = " << uri << "\nstatus_interval_s = 1\nreconnect_max_s = 1\n"
-      << "[sim]\nslew_deg_s = 180\naccel_deg_s2 = 720\nsettle_ms = 100\n";
-    for (const auto& cam : kCameras)
-        c << "[camera." << cam << "]\nwidth = 320\nheight = 240\n";
-    return c.str();
-}
 
 struct Region {
     int x = 0, y = 0, width = 0, height = 0;
@@ -163,40 +149,29 @@ RegionStats stats(const Screenshot& s, const Region& r) {
     return {total ? static_cast<double>(lit) / static_cast<double>(total) : 0.0, colours.size()};
 }
 
-class DisplayE2E : public ::testing::Test {
+class DisplayE2E : public TowerTest {
   protected:
+    DisplayE2E() : TowerTest(Options{.dir_prefix = "fg-display"}) {}
+
     void SetUp() override {
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "CamEvent");
-        write_file(config_path(), display_config(storage(), broker_.uri()));
-        if (const char* d = std::getenv("DISPLAY")) old_display_ = d;
-    }
-    void TearDown() override {
-        if (old_display_) {
-            ::setenv("DISPLAY", old_display_->c_str(), 1);
-        } else {
-            ::unsetenv("DISPLAY");
-        }
+        TowerTest::SetUp();
+        tower_.config()
+            .set("capture", "settle_frames", 1LL)
+            .set("capture", "trigger_spacing_ms", 100LL)
+            .cameras(kCameras, 320, 240);
     }
 
-    fs::path storage() const { return dir_.path() / "images"; }
-    fs::path config_path() const { return dir_.path() / "firegimbal.ini"; }
-    fs::path log_path() const { return dir_.path() / "firegimbal.log"; }
-
-    Process start_daemon() {
-        return Process::spawn({bin_path("firegimbal"), "--sim", "--display", "-c",
-                               config_path().string(), "--log-level", "debug"},
-                              log_path());
-    }
+    Process& start_daemon() { return tower_.start(TowerUnderTest::Launch().with({"--display"})); }
+    std::string log() const { return tower_.log(); }
 
     // Waits until every camera has announced at least `per_camera` frames.
     bool wait_events(std::size_t per_camera) {
         std::map<std::string, std::size_t> count;
         auto m = probe_.wait_for(
             [&](const Received& r) {
-                const auto j = nlohmann::json::parse(r.payload, nullptr, false);
-                if (!j.is_discarded()) ++count[j.at("camera").get<std::string>()];
+                if (r.topic != topic("CamEvent")) return false;
+                const auto j = json_of(r);
+                if (j) ++count[j->at("camera").get<std::string>()];
                 for (const auto& cam : kCameras) {
                     if (count[cam] < per_camera) return false;
                 }
@@ -206,17 +181,14 @@ class DisplayE2E : public ::testing::Test {
         return m.has_value();
     }
 
-    TempDir dir_{"fg-display"};
-    Mosquitto broker_;
-    MqttProbe probe_;
-    std::optional<std::string> old_display_;
+    ScopedEnv display_{"DISPLAY"};
 };
 
 TEST_F(DisplayE2E, WindowShowsTheFramesOnXvfb) {
     Xvfb x(dir_.path());
-    ::setenv("DISPLAY", x.display().c_str(), 1);
-    auto daemon = start_daemon();
-    ASSERT_TRUE(wait_events(2)) << read_file(log_path());
+    display_.set(x.display());
+    auto& daemon = start_daemon();
+    ASSERT_TRUE(wait_events(2)) << log();
 
     // Three 320x240 cameras, stored rotated: 240x320 tiles in a 2x2 grid.
     std::optional<Region> region;
@@ -233,12 +205,12 @@ TEST_F(DisplayE2E, WindowShowsTheFramesOnXvfb) {
             return in_window.lit_fraction > 0.5 && in_window.colours > 100;
         },
         20s);
-    ASSERT_TRUE(region) << "no window named firegimbal\n" << read_file(log_path());
+    ASSERT_TRUE(region) << "no window named firegimbal\n" << log();
     ASSERT_TRUE(shot) << "xwd gave no usable screenshot";
     EXPECT_TRUE(drawn) << "window " << region->width << "x" << region->height << " at " << region->x
                        << "," << region->y << ": " << in_window.lit_fraction * 100 << "% lit, "
                        << in_window.colours << " colours\n"
-                       << read_file(log_path());
+                       << log();
     EXPECT_GE(region->width, 2 * 240);
     EXPECT_GE(region->height, 2 * 320);
     // Outside the window the root stays black (-br): the content is the window's.
@@ -247,33 +219,32 @@ TEST_F(DisplayE2E, WindowShowsTheFramesOnXvfb) {
     if (outside.width > 0) {
         EXPECT_LT(stats(*shot, outside).lit_fraction, 0.01);
     }
-    EXPECT_NE(read_file(log_path()).find("display: window 'firegimbal' open"), std::string::npos)
-        << read_file(log_path());
+    EXPECT_NE(log().find("display: window 'firegimbal' open"), std::string::npos) << log();
 
     daemon.signal(SIGTERM);
-    EXPECT_EQ(daemon.wait_exit(20s), 0) << read_file(log_path());
+    EXPECT_EQ(daemon.wait_exit(20s), 0) << log();
 }
 
 TEST_F(DisplayE2E, WithoutADisplayItLogsAndKeepsCapturing) {
-    ::unsetenv("DISPLAY");
-    auto daemon = start_daemon();
-    ASSERT_TRUE(wait_events(2)) << read_file(log_path());
-    const std::string log = read_file(log_path());
-    EXPECT_NE(log.find("display: no X display: DISPLAY is not set"), std::string::npos) << log;
-    EXPECT_NE(log.find("--display is off, capturing goes on"), std::string::npos) << log;
-    ASSERT_TRUE(daemon.running()) << log;
+    display_.set(std::nullopt);
+    auto& daemon = start_daemon();
+    ASSERT_TRUE(wait_events(2)) << log();
+    const std::string text = log();
+    EXPECT_NE(text.find("display: no X display: DISPLAY is not set"), std::string::npos) << text;
+    EXPECT_NE(text.find("--display is off, capturing goes on"), std::string::npos) << text;
+    ASSERT_TRUE(daemon.running()) << text;
     daemon.signal(SIGTERM);
-    EXPECT_EQ(daemon.wait_exit(20s), 0) << read_file(log_path());
+    EXPECT_EQ(daemon.wait_exit(20s), 0) << log();
 }
 
 TEST_F(DisplayE2E, AnUnreachableDisplayIsNamedInTheError) {
-    ::setenv("DISPLAY", ":4711", 1);
-    auto daemon = start_daemon();
-    ASSERT_TRUE(wait_events(1)) << read_file(log_path());
-    const std::string log = read_file(log_path());
-    EXPECT_NE(log.find("display: cannot open X display ':4711'"), std::string::npos) << log;
+    display_.set(":4711");
+    auto& daemon = start_daemon();
+    ASSERT_TRUE(wait_events(1)) << log();
+    const std::string text = log();
+    EXPECT_NE(text.find("display: cannot open X display ':4711'"), std::string::npos) << text;
     daemon.signal(SIGTERM);
-    EXPECT_EQ(daemon.wait_exit(20s), 0) << read_file(log_path());
+    EXPECT_EQ(daemon.wait_exit(20s), 0) << log();
 }
 
 }  // namespace

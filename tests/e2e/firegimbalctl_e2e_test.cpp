@@ -5,34 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
-using Json = nlohmann::json;
 namespace fs = std::filesystem;
-
-const std::string kPrefix = "GGS/FWT/T01/";
-
-std::string ctl_config(const fs::path& storage, const std::string& uri) {
-    std::ostringstream c;
-    c << "[tower]\nname = T01\n"
-      << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
-      << "[storage]\nroot = " << storage.string() << "\n"
-      << "[mqtt]\nuri = " << uri << "\nstatus_interval_s = 1\nreconnect_max_s = 1\n"
-      << "[sim]\nslew_deg_s = 360\naccel_deg_s2 = 1440\nsettle_ms = 50\n";
-    for (const char* cam : {"RGB", "NIR"})
-        c << "[camera." << cam << "]\nwidth = 160\nheight = 120\n";
-    return c.str();
-}
 
 struct CtlRun {
     std::optional<int> exit_code;
@@ -53,34 +35,32 @@ class FiregimbalctlE2E : public ::testing::Test {
         dir_ = new TempDir("fg-e2e-ctl");
         broker_ = new Mosquitto();
         broker_->start();
-        write_file(config(), ctl_config(dir_->path() / "images", broker_->uri()));
-        daemon_ = new Process(Process::spawn(
-            {bin_path("firegimbal"), "--sim", "-c", config(), "--log-level", "debug"},
-            dir_->path() / "firegimbal.log"));
+        tower_ = new TowerUnderTest(dir_->path());
+        tower_->config() = TowerConfig::simulated(tower_->storage(), broker_->uri())
+                               .set("sim", "slew_deg_s", 360LL)
+                               .set("sim", "accel_deg_s2", 1440LL)
+                               .set("sim", "settle_ms", 50LL);
         MqttProbe probe;
         probe.connect(broker_->uri());
-        probe.subscribe(kPrefix + "Status");
+        probe.subscribe(topic("Status"));
+        tower_->start();
         // Up, connected, and capturing: a Status with a saved frame.
-        ASSERT_TRUE(probe.wait_for(
-            [](const Received& r) {
-                auto j = Json::parse(r.payload, nullptr, false);
-                return !j.is_discarded() && j.at("counters").at("frames_saved") > 0;
-            },
-            30s))
-            << read_file(dir_->path() / "firegimbal.log");
+        ASSERT_TRUE(wait_status(
+            probe, [](const Json& j) { return j.at("counters").at("frames_saved") > 0; }, 30s))
+            << tower_->log();
     }
     static void TearDownTestSuite() {
-        delete daemon_;
+        delete tower_;
         delete broker_;
         delete dir_;
     }
 
     void SetUp() override {
         probe_.connect(broker_->uri());
-        probe_.subscribe(kPrefix + "#");
+        probe_.subscribe(topic("#"));
     }
 
-    static std::string config() { return (dir_->path() / "firegimbal.ini").string(); }
+    static std::string config() { return tower_->config_path().string(); }
 
     // Runs firegimbalctl with `args` to its end.
     CtlRun ctl(const std::vector<std::string>& args, std::chrono::milliseconds timeout = 20s) {
@@ -95,19 +75,15 @@ class FiregimbalctlE2E : public ::testing::Test {
     }
 
     void expect_mode(const std::string& mode, const Json& target) {
-        auto s = probe_.wait_for(
-            [&](const Received& r) {
-                auto j = Json::parse(r.payload, nullptr, false);
-                return r.topic == kPrefix + "Status" && !j.is_discarded() && j.at("mode") == mode &&
-                       j.at("target_heading") == target;
-            },
-            10s);
+        auto s = wait_status(probe_, [&](const Json& j) {
+            return j.at("mode") == mode && j.at("target_heading") == target;
+        });
         EXPECT_TRUE(s) << "no Status with mode " << mode << " and target " << target;
     }
 
     static inline TempDir* dir_ = nullptr;
     static inline Mosquitto* broker_ = nullptr;
-    static inline Process* daemon_ = nullptr;
+    static inline TowerUnderTest* tower_ = nullptr;
     static inline int runs_ = 0;
     MqttProbe probe_;
 };
@@ -118,13 +94,13 @@ TEST_F(FiregimbalctlE2E, PointWaitsForTheAckAndTakesEffect) {
     EXPECT_EQ(r.output, "point: ok\n");
     expect_mode("point", 123.4);
     // The command went out as JSON with a fresh id, and the ack carried it back.
-    auto cmd = probe_.wait_for(MqttProbe::on_topic(kPrefix + "Command"), 1s);
+    auto cmd = probe_.wait_for(MqttProbe::on_topic(topic("Command")), 1s);
     ASSERT_TRUE(cmd);
     const Json j = Json::parse(cmd->payload);
     EXPECT_EQ(j.at("cmd"), "point");
     EXPECT_EQ(j.at("heading"), 123.4);
     const std::string id = j.at("id");
-    auto ack = probe_.wait_for(MqttProbe::on_topic(kPrefix + "CommandAck"), 1s);
+    auto ack = probe_.wait_for(MqttProbe::on_topic(topic("CommandAck")), 1s);
     ASSERT_TRUE(ack);
     EXPECT_EQ(Json::parse(ack->payload), Json({{"id", id}, {"ok", true}}));
 }
@@ -143,7 +119,7 @@ TEST_F(FiregimbalctlE2E, NonNumericHeadingIsAUsageErrorAndSendsNothing) {
     const CtlRun r = ctl({"-c", config(), "point", "north"});
     EXPECT_EQ(r.exit_code, 64) << r.output;
     EXPECT_NE(r.output.find("'north' is not a number of degrees"), std::string::npos) << r.output;
-    EXPECT_FALSE(probe_.wait_for(MqttProbe::on_topic(kPrefix + "Command"), 0ms));
+    EXPECT_FALSE(probe_.wait_for(MqttProbe::on_topic(topic("Command")), 0ms));
 }
 
 TEST_F(FiregimbalctlE2E, PauseCaptureAndSweep) {

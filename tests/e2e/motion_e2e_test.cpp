@@ -7,16 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
-#include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
@@ -24,20 +19,12 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-const std::string kPrefix = "GGS/FWT/T01/";
-
-class MotionE2E : public ::testing::Test {
+// The daemon without --sim, on firegimbal-sim's pty, one simulated camera.
+class MotionE2E : public TowerTest {
   protected:
-    void SetUp() override {
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "#");
-    }
-
     fs::path tty() const { return dir_.path() / "ttySIM"; }
     fs::path fifo() const { return dir_.path() / "sim-control"; }
     fs::path sim_log() const { return dir_.path() / "sim.log"; }
-    fs::path log() const { return dir_.path() / "firegimbal.log"; }
 
     void start_sim() {
         sim_ = Process::spawn(
@@ -47,42 +34,18 @@ class MotionE2E : public ::testing::Test {
         ASSERT_TRUE(wait_until([&] { return fs::is_symlink(tty()) && fs::exists(fifo()); }, 10s));
     }
 
-    void start_daemon(const std::string& extra_config, const std::vector<std::string>& flags = {}) {
-        std::ostringstream c;
-        c << "[tower]\nname = T01\n[serial]\ndevice = " << tty().string() << "\n"
-          << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 0\n"
-          << "[storage]\nroot = " << (dir_.path() / "images").string() << "\n"
-          << "[mqtt]\nuri = " << broker_.uri() << "\nstatus_interval_s = 1\n"
-          << "[camera.RGB]\nbackend = sim\nwidth = 64\nheight = 48\n"
-          << extra_config;
-        write_file(dir_.path() / "firegimbal.ini", c.str());
-        std::vector<std::string> argv = {bin_path("firegimbal"), "-c",
-                                         (dir_.path() / "firegimbal.ini").string()};
-        argv.insert(argv.end(), flags.begin(), flags.end());
-        daemon_ = Process::spawn(argv, log());
+    // `extra` adds sections of its own ([sweep], [homing], [health]).
+    void start_daemon(const std::function<void(TowerConfig&)>& extra,
+                      const std::vector<std::string>& flags = {}) {
+        TowerConfig& c = tower_.config();
+        c.remove_section("sim").remove("mqtt", "reconnect_max_s");
+        c.set("serial", "device", tty().string()).set("capture", "trigger_spacing_ms", 0LL);
+        c.cameras({"RGB"}, 64, 48).set("camera.RGB", "backend", "sim");
+        extra(c);
+        tower_.start(TowerUnderTest::Launch().no_sim().quiet().with(flags));
     }
 
     void control(const std::string& line) { std::ofstream(fifo()) << line << "\n"; }
-
-    std::optional<nlohmann::json> wait_status(const std::function<bool(const nlohmann::json&)>& p,
-                                              std::chrono::milliseconds timeout) {
-        auto m = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "Status") return false;
-                const auto j = nlohmann::json::parse(r.payload, nullptr, false);
-                return !j.is_discarded() && p(j);
-            },
-            timeout);
-        if (!m) return std::nullopt;
-        return nlohmann::json::parse(m->payload);
-    }
-
-    std::vector<nlohmann::json> events() const {
-        std::vector<nlohmann::json> v;
-        for (const auto& r : probe_.messages())
-            if (r.topic == kPrefix + "CamEvent") v.push_back(nlohmann::json::parse(r.payload));
-        return v;
-    }
 
     // Waits until `n` CamEvents have arrived since the last clear(). (The predicate runs
     // under the probe's lock, once per message: count, never call messages() there.)
@@ -91,27 +54,20 @@ class MotionE2E : public ::testing::Test {
         return probe_
             .wait_for(
                 [&](const Received& r) {
-                    if (r.topic == kPrefix + "CamEvent") ++seen;
+                    if (r.topic == topic("CamEvent")) ++seen;
                     return seen >= n;
                 },
                 timeout)
             .has_value();
     }
 
-    std::string logs() const { return read_file(log()) + "\n--- sim ---\n" + read_file(sim_log()); }
+    std::string logs() const { return tower_.log() + "\n--- sim ---\n" + read_file(sim_log()); }
 
     void TearDown() override {
-        if (daemon_.running()) {
-            daemon_.signal(SIGTERM);
-            EXPECT_EQ(daemon_.wait_exit(20s), 0);
-        }
+        if (tower_.process().running()) tower_.stop();
     }
 
-    TempDir dir_{"fg-motion"};
-    Mosquitto broker_;
-    MqttProbe probe_;
     Process sim_;
-    Process daemon_;
 };
 
 // Command lines the simulator logged, in order ("command 'kd10'" -> "kd10").
@@ -129,9 +85,14 @@ std::vector<std::string> sim_commands(const std::string& log) {
 
 TEST_F(MotionE2E, InitHomesFirstThenAHeadingsSweepVisitsEveryHeadingInOrder) {
     start_sim();
-    start_daemon("[sweep]\nplan = headings\nheadings = 10, 100, 190\n[homing]\nwait_s = 1\n",
-                 {"--init"});
+    start_daemon(
+        [](TowerConfig& c) {
+            c.set("sweep", "plan", "headings").set("sweep", "headings", "10, 100, 190");
+            c.set("homing", "wait_s", 1LL);
+        },
+        {"--init"});
     auto homing = wait_status(
+        probe_,
         [](const auto& j) {
             return j.at("homing").at("active") == true && j.at("homing").at("step") == "q";
         },
@@ -143,7 +104,7 @@ TEST_F(MotionE2E, InitHomesFirstThenAHeadingsSweepVisitsEveryHeadingInOrder) {
     // Two rounds of the plan: 10, 100, 190, 10, 100, 190.
     std::vector<int> want = {100, 1000, 1900, 100, 1000, 1900};
     ASSERT_TRUE(wait_events(want.size(), 60s)) << logs();
-    const auto ev = events();
+    const auto ev = events(probe_);
     for (std::size_t i = 0; i < want.size(); ++i) {
         EXPECT_EQ(ev[i].at("heading"), want[i]) << i;
         EXPECT_EQ(ev[i].at("camera"), "RGB");
@@ -152,10 +113,11 @@ TEST_F(MotionE2E, InitHomesFirstThenAHeadingsSweepVisitsEveryHeadingInOrder) {
     ASSERT_GE(cmds.size(), 8u) << logs();
     const std::vector<std::string> first = {"r", "e", "q", "y", "ud56", "kd10", "kd100", "kd190"};
     EXPECT_EQ(std::vector<std::string>(cmds.begin(), cmds.begin() + 8), first) << logs();
-    const std::string daemon_log = read_file(log());
+    const std::string daemon_log = tower_.log();
     EXPECT_NE(daemon_log.find("homing: waiting 1 s"), std::string::npos) << daemon_log;
     EXPECT_NE(daemon_log.find("homing: done"), std::string::npos);
-    auto s = wait_status([](const auto& j) { return j.at("homing").at("result") == "done"; }, 5s);
+    auto s = wait_status(
+        probe_, [](const auto& j) { return j.at("homing").at("result") == "done"; }, 5s);
     ASSERT_TRUE(s);
     EXPECT_EQ(s->at("sweep").at("plan"), "headings");
     EXPECT_EQ(s->at("sweep").at("stops"), 3);
@@ -164,7 +126,10 @@ TEST_F(MotionE2E, InitHomesFirstThenAHeadingsSweepVisitsEveryHeadingInOrder) {
 
 TEST_F(MotionE2E, InjectedStallAndDeviationPauseCaptureAndShowInStatus) {
     start_sim();
-    start_daemon("[sweep]\nplan = headings\nheadings = 0, 60, 120\n[health]\nclear_samples = 5\n");
+    start_daemon([](TowerConfig& c) {
+        c.set("sweep", "plan", "headings").set("sweep", "headings", "0, 60, 120");
+        c.set("health", "clear_samples", 5LL);
+    });
     ASSERT_TRUE(wait_events(2, 30s)) << logs();
 
     for (const auto& [on, off, fault] :
@@ -172,6 +137,7 @@ TEST_F(MotionE2E, InjectedStallAndDeviationPauseCaptureAndShowInStatus) {
           std::tuple{"deviation on", "deviation off", "deviation"}}) {
         control(on);
         auto held = wait_status(
+            probe_,
             [&](const auto& j) {
                 const auto& f = j.at("health").at("faults");
                 return std::find(f.begin(), f.end(), fault) != f.end();
@@ -186,20 +152,22 @@ TEST_F(MotionE2E, InjectedStallAndDeviationPauseCaptureAndShowInStatus) {
         // announced: skip what arrives before the next Status that shows the fault.)
         probe_.clear();
         ASSERT_TRUE(wait_status(
-            [](const auto& j) { return j.at("health").at("position_trusted") == false; }, 5s));
+            probe_, [](const auto& j) { return j.at("health").at("position_trusted") == false; },
+            5s));
         probe_.clear();
-        EXPECT_FALSE(probe_.wait_for(MqttProbe::on_topic(kPrefix + "CamEvent"), 2s))
+        EXPECT_FALSE(probe_.wait_for(MqttProbe::on_topic(topic("CamEvent")), 2s))
             << "captured while " << fault << " was active";
 
         control(off);
         auto trusted = wait_status(
-            [](const auto& j) { return j.at("health").at("position_trusted") == true; }, 10s);
+            probe_, [](const auto& j) { return j.at("health").at("position_trusted") == true; },
+            10s);
         ASSERT_TRUE(trusted) << logs();
         EXPECT_TRUE(trusted->at("capture_held").is_null());
         ASSERT_TRUE(wait_events(1, 20s)) << "capture did not resume after " << fault << "\n"
                                          << logs();
     }
-    const std::string daemon_log = read_file(log());
+    const std::string daemon_log = tower_.log();
     EXPECT_NE(daemon_log.find("motor fault stall: stall detected"), std::string::npos);
     EXPECT_NE(daemon_log.find("motor fault deviation"), std::string::npos);
     EXPECT_NE(daemon_log.find("position trusted again"), std::string::npos);

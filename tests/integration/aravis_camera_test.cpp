@@ -13,13 +13,14 @@
 
 #include <condition_variable>
 #include <deque>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include "io/camera/aravis_debayer.hpp"
 #include "io/jxl_encoder.hpp"
+#include "tests/support/djxl.hpp"
 #include "tests/support/fake_camera.hpp"
+#include "tests/support/frames.hpp"
 #include "tests/support/net_namespace.hpp"
 #include "tests/support/process.hpp"
 
@@ -95,25 +96,7 @@ CameraConfig config_for(const std::string& name, const std::string& address, std
 }
 
 TriggerTag tag(std::uint64_t cycle, int index, bool keep) {
-    TriggerTag t;
-    t.cycle = cycle;
-    t.index = index;
-    t.keep = keep;
-    t.unix_ms = 1765572000000 + static_cast<UnixMs>(cycle);
-    return t;
-}
-
-// Binary PGM (P5) as djxl writes it.
-std::vector<std::uint8_t> read_pgm(const fs::path& p, std::uint32_t& w, std::uint32_t& h) {
-    std::ifstream in(p, std::ios::binary);
-    std::string magic;
-    int maxval = 0;
-    in >> magic >> w >> h >> maxval;
-    in.get();
-    std::vector<std::uint8_t> px(std::size_t{w} * h);
-    in.read(reinterpret_cast<char*>(px.data()), static_cast<std::streamsize>(px.size()));
-    if (magic != "P5" || maxval != 255 || !in) throw std::runtime_error("bad PGM " + p.string());
-    return px;
+    return test::trigger_tag(cycle, index, keep, 0.0, 1765572000000 + static_cast<UnixMs>(cycle));
 }
 
 class AravisCameraTest : public ::testing::Test {
@@ -155,15 +138,10 @@ TEST_F(AravisCameraTest, SettleFramesThenKeptFrameIsThePatternAfterLosslessJxlAn
     JxlFrameEncoder enc;
     const EncodeResult r = enc.encode(*f, JxlSettings{0.0, 1});
     ASSERT_TRUE(r.ok()) << r.error;
-    const fs::path jxl = dir_.path() / "kept.jxl", pgm = dir_.path() / "kept.pgm";
-    std::ofstream(jxl, std::ios::binary)
-        .write(reinterpret_cast<const char*>(r.bytes.data()),
-               static_cast<std::streamsize>(r.bytes.size()));
-    auto djxl = test::Process::spawn({"/usr/bin/djxl", jxl.string(), pgm.string()},
-                                     dir_.path() / "djxl.log");
-    ASSERT_EQ(djxl.wait_exit(30s), 0);
-    std::uint32_t dw = 0, dh = 0;
-    const auto shown = read_pgm(pgm, dw, dh);
+    const test::Pnm decoded = test::djxl_decode(r.bytes, dir_.path(), 1);
+    ASSERT_EQ(decoded.channels, 1);
+    const std::uint32_t dw = decoded.width, dh = decoded.height;
+    const auto& shown = decoded.pixels;
     ASSERT_EQ(dw, h) << "rotated 90 deg CCW: width and height swap";
     ASSERT_EQ(dh, w);
     // The fake draws (x + y + frame_id) % 255; frame_id is unknown, (0,0) gives it.

@@ -10,13 +10,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "tests/support/djxl.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -27,62 +26,11 @@ using namespace std::chrono_literals;
 
 constexpr const char* kDjxl = "/usr/bin/djxl";
 
-struct Image {
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-    int channels = 0;
-    std::vector<std::uint8_t> pixels;
-};
-
-/// Parses binary PGM (P5) / PPM (P6) with maxval 255, as djxl writes them.
-Image parse_pnm(const std::string& data) {
-    std::istringstream in(data);
-    std::string magic;
-    in >> magic;
-    if (magic != "P5" && magic != "P6") throw std::runtime_error("not P5/P6: " + magic);
-    auto next_number = [&in] {
-        in >> std::ws;
-        while (in.peek() == '#') {
-            std::string comment;
-            std::getline(in, comment);
-            in >> std::ws;
-        }
-        long v = -1;
-        in >> v;
-        return v;
-    };
-    Image img;
-    img.width = static_cast<std::uint32_t>(next_number());
-    img.height = static_cast<std::uint32_t>(next_number());
-    if (next_number() != 255) throw std::runtime_error("maxval is not 255");
-    in.get();  // the single whitespace before the raster
-    img.channels = magic == "P5" ? 1 : 3;
-    const std::size_t n =
-        std::size_t{img.width} * img.height * static_cast<std::size_t>(img.channels);
-    img.pixels.resize(n);
-    in.read(reinterpret_cast<char*>(img.pixels.data()), static_cast<std::streamsize>(n));
-    if (static_cast<std::size_t>(in.gcount()) != n) throw std::runtime_error("short raster");
-    return img;
-}
-
-void write_bytes(const fs::path& p, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream out(p, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    ASSERT_TRUE(out.good()) << p;
-}
+using Image = test::Pnm;
 
 /// Decodes with the real djxl binary (which applies the stored orientation).
 Image djxl_decode(const fs::path& dir, const std::vector<std::uint8_t>& jxl, int channels) {
-    const fs::path in = dir / "in.jxl";
-    const fs::path out = dir / (channels == 1 ? "out.pgm" : "out.ppm");
-    write_bytes(in, jxl);
-    auto proc = test::Process::spawn({kDjxl, in.string(), out.string()}, dir / "djxl.log");
-    auto rc = proc.wait_exit(60s);
-    if (!rc || *rc != 0) {
-        throw std::runtime_error("djxl failed: " + test::read_file(dir / "djxl.log"));
-    }
-    return parse_pnm(test::read_file(out));
+    return test::djxl_decode(jxl, dir, channels);
 }
 
 /// A non-square test pattern with no symmetry, so a wrong rotation or flip cannot pass.

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/support/io_thread.hpp"
 #include "tests/support/mosquitto.hpp"
 #include "tests/support/mqtt_probe.hpp"
 
@@ -173,22 +174,17 @@ class MqttLinkTest : public ::testing::Test {
     /// Runs f on the link's io thread (where the link must be called) and waits.
     template <typename F>
     auto on_io(F f) {
-        std::packaged_task<decltype(f())()> task(std::move(f));
-        auto result = task.get_future();
-        boost::asio::post(io_, [&task] { task(); });
-        return result.get();
+        return io_.run(std::move(f));
     }
 
-    MqttLinkTest() : work_(boost::asio::make_work_guard(io_)), thread_([this] { io_.run(); }) {
+    MqttLinkTest() {
         sink_ = std::make_shared<RecordingSink>(rec_);
         previous_logger_ = spdlog::default_logger();
         spdlog::set_default_logger(std::make_shared<spdlog::logger>("test", sink_));
     }
     ~MqttLinkTest() override {
         on_io([this] { link_.reset(); });
-        work_.reset();
         io_.stop();
-        thread_.join();
         spdlog::set_default_logger(previous_logger_);
     }
 
@@ -225,7 +221,7 @@ class MqttLinkTest : public ::testing::Test {
             rec_.update([&] { rec_.connect_failures.push_back(why); });
         };
         on_io([&] {
-            link_ = make_paho_link(io_, std::move(s), std::move(h));
+            link_ = make_paho_link(io_.io(), std::move(s), std::move(h));
             link_->start();
         });
     }
@@ -247,9 +243,7 @@ class MqttLinkTest : public ::testing::Test {
         return probe.wait_for(MqttProbe::message_is(kAvail, payload), kWait);
     }
 
-    boost::asio::io_context io_;
-    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
-    std::thread thread_;
+    test::IoThread io_;
     Recorder rec_;
     std::shared_ptr<RecordingSink> sink_;
     std::shared_ptr<spdlog::logger> previous_logger_;

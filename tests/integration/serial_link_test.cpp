@@ -19,6 +19,7 @@
 #include <variant>
 
 #include "core/telemetry_codec.hpp"
+#include "tests/support/io_thread.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -87,20 +88,13 @@ class LinkFixture : public ::testing::Test {
         s.reopen_min = 20ms;
         s.reopen_max = 200ms;
         link_ = std::make_unique<SerialLink>(
-            io_, s,
+            io_.io(), s,
             SerialLink::Handlers{[this](std::string_view l) { rec_.line(l); },
                                  [this](bool o, const std::string& r) { rec_.state(o, r); }});
         on_io([this] { link_->start(); });
     }
     /// Runs f on the io thread and waits for it.
-    void on_io(std::function<void()> f) {
-        std::promise<void> done;
-        boost::asio::post(io_, [&] {
-            f();
-            done.set_value();
-        });
-        ASSERT_EQ(done.get_future().wait_for(kTimeout), std::future_status::ready);
-    }
+    void on_io(std::function<void()> f) { io_.run(std::move(f), kTimeout); }
     test::Process start_sim(const fs::path& link, const std::string& log_name) {
         auto p = test::Process::spawn(
             {test::bin_path("firegimbal-sim"), "--link", link.string(), "--telemetry-hz", "100",
@@ -110,18 +104,23 @@ class LinkFixture : public ::testing::Test {
         EXPECT_TRUE(test::wait_until([&] { return fs::is_symlink(link); }, kTimeout));
         return p;
     }
+    /// Sends kd45; true once telemetry reports the gimbal at 45 degrees.
+    bool drive_to_45() {
+        on_io([this] { link_->send("kd45"); });
+        return rec_.wait([](const Lines& lines, const States&) {
+            if (lines.empty()) return false;
+            const auto t = parse_telemetry(lines.back());
+            return std::holds_alternative<MotorTelemetry>(t) &&
+                   std::get<MotorTelemetry>(t).hdg == 45.0;
+        });
+    }
     void TearDown() override {
         if (link_) on_io([this] { link_.reset(); });
-        guard_.reset();
         io_.stop();
-        thread_.join();
     }
 
     test::TempDir dir_{"fg-serial"};
-    boost::asio::io_context io_;
-    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> guard_ =
-        boost::asio::make_work_guard(io_);
-    std::thread thread_{[this] { io_.run(); }};
+    test::IoThread io_;
     Recorder rec_;
     std::unique_ptr<SerialLink> link_;
 };
@@ -141,12 +140,7 @@ TEST_F(LinkFixture, CommandsReachTheSimulator) {
     auto sim = start_sim(dev, "sim.log");
     open_link(dev.string());
     ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 1; }));
-    on_io([this] { link_->send("kd45"); });
-    ASSERT_TRUE(rec_.wait([](const Lines& lines, const States&) {
-        if (lines.empty()) return false;
-        const auto t = parse_telemetry(lines.back());
-        return std::holds_alternative<MotorTelemetry>(t) && std::get<MotorTelemetry>(t).hdg == 45.0;
-    }));
+    ASSERT_TRUE(drive_to_45());
     EXPECT_NE(test::read_file(dir_.path() / "sim.log").find("command 'kd45'"), std::string::npos);
 }
 
@@ -225,12 +219,7 @@ TEST_F(LinkFixture, ByIdPathReopensAfterReEnumerationToAnotherNode) {
     auto sim2 = start_sim(dir_.path() / "ttyACM1", "sim2.log");  // a new node
     fs::create_symlink("../../ttyACM1", by_id);
     ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 2; }));
-    on_io([this] { link_->send("kd45"); });
-    ASSERT_TRUE(rec_.wait([](const Lines& lines, const States&) {
-        if (lines.empty()) return false;
-        const auto t = parse_telemetry(lines.back());
-        return std::holds_alternative<MotorTelemetry>(t) && std::get<MotorTelemetry>(t).hdg == 45.0;
-    }));
+    ASSERT_TRUE(drive_to_45());
     EXPECT_NE(test::read_file(dir_.path() / "sim2.log").find("command 'kd45'"), std::string::npos);
 }
 

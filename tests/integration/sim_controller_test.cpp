@@ -21,6 +21,7 @@
 #include "app/homing.hpp"
 #include "core/telemetry_codec.hpp"
 #include "io/serial_link.hpp"
+#include "tests/support/io_thread.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -75,7 +76,7 @@ class SimFixture : public ::testing::Test {
     void make_sim(int stationary, std::string link = {}, double hz = 100.0) {
         Config::Sim physics = fast_physics();
         physics.telemetry_hz = hz;
-        sim_ = std::make_unique<SimController>(io_, physics, stationary, std::move(link));
+        sim_ = std::make_unique<SimController>(io_.io(), physics, stationary, std::move(link));
         sim_->set_on_command([this](const std::string& c) { rec_.add(rec_.commands, c); });
         on_io([this] { sim_->start(); });
     }
@@ -84,33 +85,21 @@ class SimFixture : public ::testing::Test {
         s.device = sim_->device_path();
         s.reopen_min = 20ms;
         link_ = std::make_unique<SerialLink>(
-            io_, s,
+            io_.io(), s,
             SerialLink::Handlers{[this](std::string_view l) { rec_.add(rec_.lines, l); },
                                  [](bool, const std::string&) {}});
         on_io([this] { link_->start(); });
     }
-    void on_io(std::function<void()> f) {
-        std::promise<void> done;
-        boost::asio::post(io_, [&] {
-            f();
-            done.set_value();
-        });
-        ASSERT_EQ(done.get_future().wait_for(kTimeout), std::future_status::ready);
-    }
+    void on_io(std::function<void()> f) { io_.run(std::move(f), kTimeout); }
     void TearDown() override {
         on_io([this] {
             link_.reset();
             sim_.reset();
         });
-        guard_.reset();
         io_.stop();
-        thread_.join();
     }
 
-    boost::asio::io_context io_;
-    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> guard_ =
-        boost::asio::make_work_guard(io_);
-    std::thread thread_{[this] { io_.run(); }};
+    test::IoThread io_;
     Recorder rec_;
     std::unique_ptr<SimController> sim_;
     std::unique_ptr<SerialLink> link_;
@@ -265,7 +254,7 @@ TEST_F(SimFixture, HomingSequenceArrivesInOrderWithTheWait) {
     std::vector<Clock::time_point> sent_at;
     std::promise<void> done;
     on_io([&] {
-        homing = std::make_unique<Homing>(io_, 400ms, [&, this](const std::string& l) {
+        homing = std::make_unique<Homing>(io_.io(), 400ms, [&, this](const std::string& l) {
             sent_at.push_back(Clock::now());  // io thread; read after done
             link_->send(l);
         });

@@ -10,18 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/fake_time.hpp"
+
 namespace fg {
 namespace {
 
-using std::chrono::duration_cast;
 using Strings = std::vector<std::string>;
 
-TimePoint at(long ms) {
-    return TimePoint{} + Millis(ms);
-}
-long ms_of(TimePoint t) {
-    return static_cast<long>(duration_cast<Millis>(t.time_since_epoch()).count());
-}
+using test::at;
+using test::ms_of;
 
 MotorTelemetry tel(double hdg, int is_moving) {
     MotorTelemetry t;

@@ -7,15 +7,15 @@
 
 #include <algorithm>
 
+#include "tests/support/fake_time.hpp"
+
 namespace fg {
 namespace {
 
 using namespace std::chrono_literals;
 using K = HealthEvent::Kind;
 
-TimePoint at(long ms) {
-    return TimePoint{} + Millis(ms);
-}
+using test::at;
 
 HealthSettings settings() {
     HealthSettings s;

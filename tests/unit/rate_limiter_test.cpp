@@ -5,12 +5,12 @@
 
 #include <string>
 
+#include "tests/support/fake_time.hpp"
+
 namespace fg {
 namespace {
 
-TimePoint at(long ms) {
-    return TimePoint{} + Millis(ms);
-}
+using test::at;
 
 TEST(RateLimiter, AllowsTheFirstThenOnePerPeriodAndCountsTheRest) {
     RateLimiter rl(Millis(1000));

@@ -12,6 +12,7 @@
 
 #include "core/capture_cycle.hpp"
 #include "core/sweep_plan_travel.hpp"
+#include "tests/support/fake_time.hpp"
 
 namespace fg {
 namespace {
@@ -19,9 +20,7 @@ namespace {
 using namespace std::chrono_literals;
 using Strings = std::vector<std::string>;
 
-TimePoint at(long ms) {
-    return TimePoint{} + Millis(ms);
-}
+using test::at;
 
 std::string deg(double d) {
     char buf[32];

@@ -1,0 +1,112 @@
+#include "tests/support/tower_under_test.hpp"
+
+#include <csignal>
+#include <utility>
+
+namespace fg::test {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string topic(const std::string& leaf) {
+    return "GGS/FWT/T01/" + leaf;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+TowerUnderTest::TowerUnderTest(fs::path dir) : dir_(std::move(dir)) {}
+
+std::string TowerUnderTest::log() const {
+    return fs::exists(log_path()) ? read_file(log_path()) : std::string();
+}
+
+bool TowerUnderTest::log_shows(const std::string& text, std::size_t times,
+                               std::chrono::milliseconds timeout) const {
+    return wait_until([&] { return count_of(log(), text) >= times; }, timeout);
+}
+
+Process& TowerUnderTest::start(const Launch& launch) {
+    write_file(config_path(), config_.ini());
+    std::vector<std::string> argv = {bin_path("firegimbal")};
+    if (launch.sim) argv.push_back("--sim");
+    argv.insert(argv.end(), {"-c", config_path().string()});
+    if (launch.debug) argv.insert(argv.end(), {"--log-level", "debug"});
+    argv.insert(argv.end(), launch.args.begin(), launch.args.end());
+    process_ = launch.stdio ? Process::spawn_with_stdio(argv, *launch.stdio, log_path())
+                            : Process::spawn(argv, log_path());
+    return process_;
+}
+
+void TowerUnderTest::stop() {
+    process_.signal(SIGTERM);
+    EXPECT_EQ(process_.wait_exit(20s), 0) << log();
+}
+
+std::optional<Json> json_of(const Received& r) {
+    auto j = Json::parse(r.payload, nullptr, false);
+    if (j.is_discarded()) return std::nullopt;
+    return j;
+}
+
+std::optional<Json> wait_json(MqttProbe& probe, const std::string& leaf, const JsonPred& pred,
+                              std::chrono::milliseconds timeout) {
+    const std::string t = topic(leaf);
+    auto m = probe.wait_for(
+        [&](const Received& r) {
+            if (r.topic != t) return false;
+            const auto j = json_of(r);
+            return j && pred(*j);
+        },
+        timeout);
+    return m ? json_of(*m) : std::nullopt;
+}
+
+std::optional<Json> wait_status(MqttProbe& probe, const JsonPred& pred,
+                                std::chrono::milliseconds timeout) {
+    return wait_json(probe, "Status", pred, timeout);
+}
+
+std::optional<Json> wait_event(MqttProbe& probe, const JsonPred& pred,
+                               std::chrono::milliseconds timeout) {
+    return wait_json(probe, "CamEvent", pred, timeout);
+}
+
+std::vector<Json> events(const MqttProbe& probe) {
+    std::vector<Json> v;
+    for (const auto& r : probe.messages())
+        if (r.topic == topic("CamEvent")) v.push_back(Json::parse(r.payload));
+    return v;
+}
+
+bool wait_online(MqttProbe& probe, std::chrono::milliseconds timeout) {
+    return probe.wait_for(MqttProbe::message_is(topic("Availability"), "online"), timeout)
+        .has_value();
+}
+
+std::optional<Received> send_command(MqttProbe& probe, const std::string& payload, bool retain,
+                                     std::chrono::milliseconds timeout) {
+    probe.clear();
+    probe.publish(topic("Command"), payload, 1, retain);
+    return probe.wait_for(MqttProbe::on_topic(topic("CommandAck")), timeout);
+}
+
+TowerTest::TowerTest(const Options& options)
+    : options_(options), dir_(options.dir_prefix), broker_(options.broker) {}
+
+void TowerTest::SetUp() {
+    broker_.start();
+    if (options_.connect_probe) connect_probe();
+    tower_.config() = TowerConfig::simulated(tower_.storage(), broker_.uri());
+}
+
+void TowerTest::connect_probe() {
+    probe_.connect(broker_.uri());
+    probe_.subscribe(topic("#"));
+}
+
+}  // namespace fg::test
