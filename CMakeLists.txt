@@ -38,6 +38,7 @@ if(FG_FUZZ_ONLY)
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/fastjxl)
 if(FG_FUZZ_ONLY)
     add_subdirectory(fuzz)
     return()

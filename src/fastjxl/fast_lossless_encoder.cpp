@@ -1,0 +1,281 @@
+#include "fastjxl/fast_lossless_encoder.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstring>
+#include <thread>
+
+#include "fastjxl/codestream_header.hpp"
+#include "fastjxl/entropy_code.hpp"
+#include "fastjxl/modular_header.hpp"
+#include "fastjxl/residual_coder.hpp"
+
+namespace fg::fastjxl {
+namespace {
+
+constexpr std::size_t kGroupDim = 256;
+constexpr std::size_t kLfGroupDim = kGroupDim * 8;
+constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;  // codestream level 5
+// Frames this large sample every 4th row for the histograms (docs/fast-lossless.md).
+constexpr std::uint64_t kSampleFromPixels = std::uint64_t{1} << 20;
+constexpr std::size_t kSampleRowStep = 4;
+
+std::size_t ceil_div(std::size_t a, std::size_t b) {
+    return (a + b - 1) / b;
+}
+
+// Runs fn(task, worker) for tasks [0, n) on `threads` threads, contiguous ranges each.
+template <typename Fn>
+void run_tasks(std::size_t n, unsigned threads, const Fn& fn) {
+    if (threads <= 1 || n <= 1) {
+        for (std::size_t t = 0; t < n; ++t)
+            fn(t, 0U);
+        return;
+    }
+    const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) {
+        pool.emplace_back([&, w] {
+            const std::size_t begin = n * w / workers;
+            const std::size_t end = n * (w + 1) / workers;
+            for (std::size_t t = begin; t < end; ++t)
+                fn(t, w);
+        });
+    }
+    for (auto& th : pool)
+        th.join();
+}
+
+// YCoCg-R: the lifting steps that RCT type 6 undoes exactly.
+void forward_rct(const std::uint8_t* rgb, std::size_t pixels, std::int16_t* y, std::int16_t* co,
+                 std::int16_t* cg) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const int r = rgb[3 * i];
+        const int g = rgb[3 * i + 1];
+        const int b = rgb[3 * i + 2];
+        const int o = r - b;
+        const int tmp = b + (o >> 1);
+        const int c = g - tmp;
+        y[i] = static_cast<std::int16_t>(tmp + (c >> 1));
+        co[i] = static_cast<std::int16_t>(o);
+        cg[i] = static_cast<std::int16_t>(c);
+    }
+}
+
+}  // namespace
+
+struct FastLosslessEncoder::Frame {
+    std::size_t width = 0;
+    std::size_t height = 0;
+    unsigned channels = 1;
+    std::size_t xgroups = 0;
+    std::size_t num_groups = 0;
+    std::size_t num_lf_groups = 0;
+    std::size_t row_step = 1;
+    Plane<std::uint8_t> grey;
+    std::array<Plane<std::int16_t>, 3> ycocg;
+
+    Rect group(std::size_t g) const {
+        const std::size_t x0 = (g % xgroups) * kGroupDim;
+        const std::size_t y0 = (g / xgroups) * kGroupDim;
+        return {x0, y0, std::min(kGroupDim, width - x0), std::min(kGroupDim, height - y0)};
+    }
+    bool single_group() const { return num_groups == 1; }
+};
+
+std::string validate_image(const ImageView& image, std::size_t pixel_bytes) {
+    if (image.channels != 1 && image.channels != 3) {
+        return "fastjxl: " + std::to_string(image.channels) +
+               " channels: only 1 (grey) or 3 (RGB) allowed";
+    }
+    if (image.width == 0 || image.height == 0) {
+        return "fastjxl: size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+               ": width and height must be at least 1";
+    }
+    const std::uint64_t pixels = std::uint64_t{image.width} * image.height;
+    if (pixels > kMaxPixels) {
+        return "fastjxl: " + std::to_string(pixels) + " pixels: at most " +
+               std::to_string(kMaxPixels) + " allowed";
+    }
+    if (image.orientation < 1 || image.orientation > 8) {
+        return "fastjxl: orientation " + std::to_string(image.orientation) + ": allowed 1 to 8";
+    }
+    const std::uint64_t need = pixels * image.channels;
+    if (image.pixels == nullptr || pixel_bytes != need) {
+        return "fastjxl: " + std::to_string(pixel_bytes) + " pixel bytes for " +
+               std::to_string(image.width) + "x" + std::to_string(image.height) + "x" +
+               std::to_string(image.channels) + ": exactly " + std::to_string(need) + " needed";
+    }
+    return {};
+}
+
+void FastLosslessEncoder::count_all(const Frame& f, unsigned threads) {
+    const unsigned workers = std::max(1U, threads);
+    counts_.assign(std::size_t{workers} * f.channels * kMaxPacked, 0);
+    run_tasks(f.num_groups, threads, [&](std::size_t g, unsigned w) {
+        const Rect r = f.group(g);
+        for (unsigned c = 0; c < f.channels; ++c) {
+            const unsigned ctx = context_of_channel(c, f.channels);
+            auto& counts = *reinterpret_cast<std::array<std::uint32_t, kMaxPacked>*>(
+                counts_.data() + (std::size_t{w} * f.channels + ctx) * kMaxPacked);
+            if (f.channels == 1) {
+                count_residuals(f.grey, r, f.row_step, counts);
+            } else {
+                count_residuals(f.ycocg[c], r, f.row_step, counts);
+            }
+        }
+    });
+    for (unsigned w = 1; w < workers; ++w) {
+        for (std::size_t i = 0; i < std::size_t{f.channels} * kMaxPacked; ++i) {
+            counts_[i] += counts_[std::size_t{w} * f.channels * kMaxPacked + i];
+        }
+    }
+}
+
+namespace {
+
+// Per-context prefix codes from the residual counts, and the packed-residual lookup tables.
+EntropyCode build_residual_code(const std::uint32_t* counts, unsigned channels, bool smooth,
+                                std::vector<std::uint32_t>& tables) {
+    const HybridUintConfig config{4, 2, 0};
+    std::vector<std::vector<std::uint32_t>> token_counts(channels,
+                                                         std::vector<std::uint32_t>(64, 0));
+    for (unsigned c = 0; c < channels; ++c) {
+        const unsigned ctx = context_of_channel(c, channels);
+        auto& tc = token_counts[ctx];
+        for (std::size_t v = 0; v < kMaxPacked; ++v) {
+            tc[hybrid_encode(static_cast<std::uint32_t>(v), config).token] +=
+                counts[ctx * kMaxPacked + v];
+        }
+        if (smooth) {
+            // Sampled counts may miss rare residuals: give every reachable token a code.
+            const std::uint32_t max_packed = (channels == 1 || c == 0) ? 510 : 1020;
+            const std::uint32_t last = hybrid_encode(max_packed, config).token;
+            for (std::uint32_t t = 0; t <= last; ++t)
+                tc[t] += 1;
+        }
+    }
+    std::vector<std::uint8_t> map(channels);
+    for (unsigned ctx = 0; ctx < channels; ++ctx)
+        map[ctx] = static_cast<std::uint8_t>(ctx);
+    EntropyCode code = build_entropy_code(token_counts, map, {channels, config});
+    tables.assign(std::size_t{channels} * kMaxPacked, 0);
+    for (unsigned ctx = 0; ctx < channels; ++ctx) {
+        const PrefixCode& pc = code.codes[ctx];
+        for (std::size_t v = 0; v < kMaxPacked; ++v) {
+            const HybridToken t = hybrid_encode(static_cast<std::uint32_t>(v), config);
+            if (t.token >= pc.lengths.size()) continue;  // never occurs in this frame
+            const std::uint32_t len = pc.lengths[t.token];
+            const std::uint32_t bits = pc.codes[t.token] | (t.bits << len);
+            tables[ctx * kMaxPacked + v] = (bits << 5) | (len + t.nbits);
+        }
+    }
+    return code;
+}
+
+template <typename PlaneT>
+void write_group_data(const PlaneT& plane, const Rect& r, const std::uint32_t* table,
+                      BitWriter& out) {
+    write_residuals(plane, r, table, out);
+}
+
+}  // namespace
+
+void FastLosslessEncoder::write_groups(const Frame& f, unsigned threads) {
+    if (group_bits_.size() < f.num_groups) group_bits_.resize(f.num_groups);
+    run_tasks(f.num_groups, threads, [&](std::size_t g, unsigned) {
+        BitWriter& out = group_bits_[g];
+        out.clear();
+        const Rect r = f.group(g);
+        // The worst case up front (24 bits a sample): no regrowth copies mid-group.
+        out.reserve(r.width * r.height * f.channels * 3 + 64);
+        if (!f.single_group()) write_group_header(out, false);
+        for (unsigned c = 0; c < f.channels; ++c) {
+            const std::uint32_t* table =
+                tables_.data() + context_of_channel(c, f.channels) * kMaxPacked;
+            if (f.channels == 1) {
+                write_group_data(f.grey, r, table, out);
+            } else {
+                write_group_data(f.ycocg[c], r, table, out);
+            }
+        }
+        out.pad_to_byte();
+    });
+}
+
+std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixel_bytes,
+                                        const EncoderOptions& options,
+                                        std::vector<std::uint8_t>& out) {
+    if (std::string err = validate_image(image, pixel_bytes); !err.empty()) return err;
+    Frame f;
+    f.width = image.width;
+    f.height = image.height;
+    f.channels = image.channels;
+    f.xgroups = ceil_div(f.width, kGroupDim);
+    f.num_groups = f.xgroups * ceil_div(f.height, kGroupDim);
+    f.num_lf_groups = ceil_div(f.width, kLfGroupDim) * ceil_div(f.height, kLfGroupDim);
+    const std::size_t pixels = f.width * f.height;
+    f.row_step = pixels >= kSampleFromPixels ? kSampleRowStep : 1;
+    if (f.channels == 1) {
+        f.grey = {image.pixels, f.width};
+    } else {
+        ycocg_.resize(3 * pixels);
+        std::int16_t* p = ycocg_.data();
+        forward_rct(image.pixels, pixels, p, p + pixels, p + 2 * pixels);
+        for (unsigned c = 0; c < 3; ++c)
+            f.ycocg[c] = {p + c * pixels, f.width};
+    }
+    const unsigned threads = std::max(1U, options.threads);
+    count_all(f, threads);
+    const EntropyCode code =
+        build_residual_code(counts_.data(), f.channels, f.row_step > 1, tables_);
+    write_groups(f, threads);
+
+    // LfGlobal: no LF dequantisation, the global MA tree and histograms, the global header.
+    BitWriter global;
+    global.write(1, 1);  // LfChannelDequantization all_default
+    global.write(1, 1);  // a global tree follows
+    write_ma_tree(global, f.channels);
+    write_entropy_code(global, code);
+    write_group_header(global, f.channels == 3);
+    std::vector<std::uint32_t> sections;
+    if (f.single_group()) {
+        // Everything in one section: the group's samples belong to the global stream.
+        const BitWriter& g = group_bits_[0];
+        global.reserve(g.byte_size() + 8);
+        for (std::size_t i = 0; i < g.byte_size(); ++i)
+            global.put(8, g.data()[i]);
+        global.pad_to_byte();
+        sections.push_back(static_cast<std::uint32_t>(global.byte_size()));
+    } else {
+        global.pad_to_byte();
+        sections.push_back(static_cast<std::uint32_t>(global.byte_size()));
+        sections.insert(sections.end(), f.num_lf_groups + 1, 0);  // LF groups, HfGlobal: empty
+        for (std::size_t g = 0; g < f.num_groups; ++g) {
+            sections.push_back(static_cast<std::uint32_t>(group_bits_[g].byte_size()));
+        }
+    }
+    header_.clear();
+    write_image_header(header_, image.width, image.height, image.channels, image.orientation);
+    write_frame_header(header_);
+    write_toc(header_, sections);
+    header_.append_bytes(global.data(), global.byte_size());
+    std::size_t total = header_.byte_size();
+    if (!f.single_group()) {
+        for (std::size_t g = 0; g < f.num_groups; ++g)
+            total += group_bits_[g].byte_size();
+    }
+    out.resize(total);
+    std::memcpy(out.data(), header_.data(), header_.byte_size());
+    if (!f.single_group()) {
+        std::size_t pos = header_.byte_size();
+        for (std::size_t g = 0; g < f.num_groups; ++g) {
+            std::memcpy(out.data() + pos, group_bits_[g].data(), group_bits_[g].byte_size());
+            pos += group_bits_[g].byte_size();
+        }
+    }
+    return {};
+}
+
+}  // namespace fg::fastjxl
