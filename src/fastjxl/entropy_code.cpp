@@ -28,10 +28,10 @@ void write_context_map(BitWriter& out, const std::vector<std::uint8_t>& map) {
         out.write(bits, h);
 }
 
-void write_uint_config(BitWriter& out, const HybridUintConfig& c) {
-    // log_alpha_size is 15 for prefix codes: split_exponent takes ceil(log2(16)) = 4 bits.
-    out.write(4, c.split_exponent);
-    if (c.split_exponent == kPrefixMaxBits) return;
+void write_uint_config(BitWriter& out, const HybridUintConfig& c, unsigned log_alpha_size) {
+    // log_alpha_size is 15 for prefix codes, 8 for LZ77 lengths.
+    out.write(ceil_log2(log_alpha_size + 1), c.split_exponent);
+    if (c.split_exponent == log_alpha_size) return;
     out.write(ceil_log2(c.split_exponent + 1), c.msb_in_token);
     out.write(ceil_log2(c.split_exponent - c.msb_in_token + 1), c.lsb_in_token);
 }
@@ -67,16 +67,17 @@ HybridToken hybrid_encode(std::uint32_t value, const HybridUintConfig& c) {
 EntropyCode build_entropy_code(const std::vector<std::vector<std::uint32_t>>& token_counts,
                                const std::vector<std::uint8_t>& context_map,
                                const std::vector<HybridUintConfig>& configs) {
-    EntropyCode code{context_map, configs, {}};
-    for (const auto& counts : token_counts) {
+    EntropyCode code{false, context_map, configs, {}};
+    for (std::size_t h = 0; h < token_counts.size(); ++h) {
+        const auto& counts = token_counts[h];
         std::size_t alphabet = 1;
         for (std::size_t t = 0; t < counts.size(); ++t) {
             if (counts[t] != 0) alphabet = t + 1;
         }
         std::vector<std::uint32_t> trimmed(counts.begin(),
                                            counts.begin() + static_cast<std::ptrdiff_t>(alphabet));
-        // libjxl 0.7 decodes the lone symbol of a one-symbol prefix code as token 0 (seen
-        // with a 1x1 frame of value 200): give a lone non-zero token a partner.
+        // libjxl 0.7 decodes a one-symbol prefix code as symbol 0 whatever symbol it names
+        // (seen with a 1x1 frame of value 200): give a lone non-zero token a partner.
         const auto used =
             std::count_if(trimmed.begin(), trimmed.end(), [](std::uint32_t n) { return n != 0; });
         if (used == 1 && alphabet > 1) trimmed[0] += 1;
@@ -86,11 +87,17 @@ EntropyCode build_entropy_code(const std::vector<std::vector<std::uint32_t>>& to
 }
 
 void write_entropy_code(BitWriter& out, const EntropyCode& code) {
-    out.write(1, 0);  // LZ77 disabled
+    out.write(1, code.lz77 ? 1 : 0);
+    if (code.lz77) {
+        out.write(2, 0);                                       // min_symbol 224
+        out.write(2, 2);                                       // min_length 5 + u(2) ...
+        out.write(2, 2);                                       // ... = 7
+        write_uint_config(out, HybridUintConfig{4, 0, 0}, 8);  // copy lengths
+    }
     if (code.context_map.size() > 1) write_context_map(out, code.context_map);
     out.write(1, 1);  // prefix codes, not ANS
     for (const auto& c : code.configs)
-        write_uint_config(out, c);
+        write_uint_config(out, c, kPrefixMaxBits);
     for (const auto& pc : code.codes)
         write_alphabet_size(out, pc.lengths.size());
     for (const auto& pc : code.codes) {

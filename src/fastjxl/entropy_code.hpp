@@ -29,13 +29,17 @@ HybridToken hybrid_encode(std::uint32_t value, const HybridUintConfig& config);
 
 /// One prefix code per histogram, with contexts mapped to histograms by `context_map`.
 struct EntropyCode {
+    /// LZ77 on: tokens from 224 are copy lengths (4-0-0, at least 7); the last context of
+    /// context_map is then the distance context.
+    bool lz77 = false;
     std::vector<std::uint8_t> context_map;  ///< one entry per context
     std::vector<HybridUintConfig> configs;  ///< one per histogram
     std::vector<PrefixCode> codes;          ///< one per histogram; lengths.size() = alphabet
 };
 
 /// Builds the code for token counts (one vector per histogram). Trailing unused tokens are
-/// dropped from the alphabet; every histogram keeps at least one symbol.
+/// dropped from the alphabet; every histogram keeps at least one symbol. A histogram with
+/// one used token other than 0 gets a second one (see build_entropy_code).
 EntropyCode build_entropy_code(const std::vector<std::vector<std::uint32_t>>& token_counts,
                                const std::vector<std::uint8_t>& context_map,
                                const std::vector<HybridUintConfig>& configs);

@@ -10,6 +10,7 @@
 #include "fastjxl/entropy_code.hpp"
 #include "fastjxl/modular_header.hpp"
 #include "fastjxl/residual_coder.hpp"
+#include "fastjxl/residual_entropy.hpp"
 
 namespace fg::fastjxl {
 namespace {
@@ -17,9 +18,9 @@ namespace {
 constexpr std::size_t kGroupDim = 256;
 constexpr std::size_t kLfGroupDim = kGroupDim * 8;
 constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;  // codestream level 5
-// Frames this large sample every 4th row for the histograms (docs/fast-lossless.md).
+// Frames this large sample every 8th row for the histograms (docs/fast-lossless.md).
 constexpr std::uint64_t kSampleFromPixels = std::uint64_t{1} << 20;
-constexpr std::size_t kSampleRowStep = 4;
+constexpr std::size_t kSampleRowStep = 8;
 
 std::size_t ceil_div(std::size_t a, std::size_t b) {
     return (a + b - 1) / b;
@@ -112,13 +113,12 @@ std::string validate_image(const ImageView& image, std::size_t pixel_bytes) {
 
 void FastLosslessEncoder::count_all(const Frame& f, unsigned threads) {
     const unsigned workers = std::max(1U, threads);
-    counts_.assign(std::size_t{workers} * f.channels * kMaxPacked, 0);
+    counts_.assign(std::size_t{workers} * f.channels, ContextCounts{});
     run_tasks(f.num_groups, threads, [&](std::size_t g, unsigned w) {
         const Rect r = f.group(g);
         for (unsigned c = 0; c < f.channels; ++c) {
-            const unsigned ctx = context_of_channel(c, f.channels);
-            auto& counts = *reinterpret_cast<std::array<std::uint32_t, kMaxPacked>*>(
-                counts_.data() + (std::size_t{w} * f.channels + ctx) * kMaxPacked);
+            ContextCounts& counts =
+                counts_[std::size_t{w} * f.channels + context_of_channel(c, f.channels)];
             if (f.channels == 1) {
                 count_residuals(f.grey, r, f.row_step, counts);
             } else {
@@ -127,60 +127,17 @@ void FastLosslessEncoder::count_all(const Frame& f, unsigned threads) {
         }
     });
     for (unsigned w = 1; w < workers; ++w) {
-        for (std::size_t i = 0; i < std::size_t{f.channels} * kMaxPacked; ++i) {
-            counts_[i] += counts_[std::size_t{w} * f.channels * kMaxPacked + i];
+        for (unsigned ctx = 0; ctx < f.channels; ++ctx) {
+            const ContextCounts& from = counts_[std::size_t{w} * f.channels + ctx];
+            ContextCounts& to = counts_[ctx];
+            for (std::size_t i = 0; i < kMaxPacked; ++i)
+                to.literals[i] += from.literals[i];
+            for (std::size_t i = 0; i < kLengthTokens; ++i)
+                to.lengths[i] += from.lengths[i];
         }
     }
+    counts_.resize(f.channels);
 }
-
-namespace {
-
-// Per-context prefix codes from the residual counts, and the packed-residual lookup tables.
-EntropyCode build_residual_code(const std::uint32_t* counts, unsigned channels, bool smooth,
-                                std::vector<std::uint32_t>& tables) {
-    const HybridUintConfig config{4, 2, 0};
-    std::vector<std::vector<std::uint32_t>> token_counts(channels,
-                                                         std::vector<std::uint32_t>(64, 0));
-    for (unsigned c = 0; c < channels; ++c) {
-        const unsigned ctx = context_of_channel(c, channels);
-        auto& tc = token_counts[ctx];
-        for (std::size_t v = 0; v < kMaxPacked; ++v) {
-            tc[hybrid_encode(static_cast<std::uint32_t>(v), config).token] +=
-                counts[ctx * kMaxPacked + v];
-        }
-        if (smooth) {
-            // Sampled counts may miss rare residuals: give every reachable token a code.
-            const std::uint32_t max_packed = (channels == 1 || c == 0) ? 510 : 1020;
-            const std::uint32_t last = hybrid_encode(max_packed, config).token;
-            for (std::uint32_t t = 0; t <= last; ++t)
-                tc[t] += 1;
-        }
-    }
-    std::vector<std::uint8_t> map(channels);
-    for (unsigned ctx = 0; ctx < channels; ++ctx)
-        map[ctx] = static_cast<std::uint8_t>(ctx);
-    EntropyCode code = build_entropy_code(token_counts, map, {channels, config});
-    tables.assign(std::size_t{channels} * kMaxPacked, 0);
-    for (unsigned ctx = 0; ctx < channels; ++ctx) {
-        const PrefixCode& pc = code.codes[ctx];
-        for (std::size_t v = 0; v < kMaxPacked; ++v) {
-            const HybridToken t = hybrid_encode(static_cast<std::uint32_t>(v), config);
-            if (t.token >= pc.lengths.size()) continue;  // never occurs in this frame
-            const std::uint32_t len = pc.lengths[t.token];
-            const std::uint32_t bits = pc.codes[t.token] | (t.bits << len);
-            tables[ctx * kMaxPacked + v] = (bits << 5) | (len + t.nbits);
-        }
-    }
-    return code;
-}
-
-template <typename PlaneT>
-void write_group_data(const PlaneT& plane, const Rect& r, const std::uint32_t* table,
-                      BitWriter& out) {
-    write_residuals(plane, r, table, out);
-}
-
-}  // namespace
 
 void FastLosslessEncoder::write_groups(const Frame& f, unsigned threads) {
     if (group_bits_.size() < f.num_groups) group_bits_.resize(f.num_groups);
@@ -192,12 +149,11 @@ void FastLosslessEncoder::write_groups(const Frame& f, unsigned threads) {
         out.reserve(r.width * r.height * f.channels * 3 + 64);
         if (!f.single_group()) write_group_header(out, false);
         for (unsigned c = 0; c < f.channels; ++c) {
-            const std::uint32_t* table =
-                tables_.data() + context_of_channel(c, f.channels) * kMaxPacked;
+            const ContextTables t = tables_.context(context_of_channel(c, f.channels));
             if (f.channels == 1) {
-                write_group_data(f.grey, r, table, out);
+                write_residuals(f.grey, r, t, out);
             } else {
-                write_group_data(f.ycocg[c], r, table, out);
+                write_residuals(f.ycocg[c], r, t, out);
             }
         }
         out.pad_to_byte();
@@ -228,8 +184,7 @@ std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixe
     }
     const unsigned threads = std::max(1U, options.threads);
     count_all(f, threads);
-    const EntropyCode code =
-        build_residual_code(counts_.data(), f.channels, f.row_step > 1, tables_);
+    const EntropyCode code = tables_.build(counts_, f.channels, f.row_step > 1);
     write_groups(f, threads);
 
     // LfGlobal: no LF dequantisation, the global MA tree and histograms, the global header.

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "fastjxl/bit_writer.hpp"
+#include "fastjxl/residual_coder.hpp"
+#include "fastjxl/residual_entropy.hpp"
 
 namespace fg::fastjxl {
 
@@ -46,8 +48,8 @@ class FastLosslessEncoder {
     void write_groups(const Frame& f, unsigned threads);
 
     std::vector<std::int16_t> ycocg_;    ///< three planes after the RCT (RGB only)
-    std::vector<std::uint32_t> counts_;  ///< residual counts, per worker and context
-    std::vector<std::uint32_t> tables_;  ///< per context: packed residual -> code entry
+    std::vector<ContextCounts> counts_;  ///< residual counts, per worker and context
+    ResidualTables tables_;              ///< this frame's codes as lookup tables
     std::vector<BitWriter> group_bits_;  ///< one per group (multi-group frames)
     BitWriter header_;
 };
