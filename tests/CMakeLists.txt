@@ -20,7 +20,7 @@ function(fg_add_tests layer libs)
         target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
         # Integration and e2e tests start the real programs: build them first.
         if(NOT layer STREQUAL "unit")
-            add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl scene_dump)
+            add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl scene_dump fg-jxl-encode)
         endif()
         gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
                              PROPERTIES LABELS ${layer})

@@ -9,3 +9,6 @@ target_link_libraries(make_test_smoke PRIVATE fg_io fg_sim)
 # Writes one frame of the simulated scene as PPM to look at (docs/simulator-scene.md).
 add_executable(scene_dump scene_dump.cpp)
 target_link_libraries(scene_dump PRIVATE fg_sim)
+# fg-jxl-encode: one PNM file -> one .jxl with the daemon's encoder code (docs/fast-lossless.md).
+add_executable(fg-jxl-encode fg_jxl_encode.cpp pnm_file.cpp)
+target_link_libraries(fg-jxl-encode PRIVATE fg_io)

@@ -119,7 +119,8 @@ Daemon::Daemon(DaemonOptions options)
     ps.root = c.storage.root;
     ps.workers = worker_count(c.jxl.workers);
     ps.queue_depth = c.storage.queue_depth;
-    ps.jxl = JxlSettings{c.jxl.distance, c.jxl.effort};
+    ps.jxl = JxlSettings{c.jxl.distance, c.jxl.effort,
+                         resolve_jxl_encoder(c.jxl.encoder, c.jxl.distance, c.jxl.effort)};
     if (opt_.demo) ps.demo_file = opt_.demo_file;
     if (opt_.display) display_ = std::make_unique<FrameDisplay>();
     // Threads: on_started runs on an encoder worker; offer() only shrinks the frame.
@@ -186,8 +187,12 @@ void Daemon::start() {
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
     broker_->start();
     serial_->start();
+    const auto& jxl = opt_.config.jxl;
+    const JxlEncoderKind kind = resolve_jxl_encoder(jxl.encoder, jxl.distance, jxl.effort);
     for (auto& cam : cameras_) {
         const std::string name = cam->name();
+        spdlog::info("camera {}: JPEG XL encoder {} (distance {}, effort {})", name,
+                     jxl_encoder_name(kind), jxl.distance, jxl.effort);
         cam->start(Camera::Handlers{
             [this](Frame f) {
                 boost::asio::post(io_,

@@ -19,6 +19,9 @@ enum class CameraBackend { Sim, Aravis };
 /// A camera's automatic exposure or gain (GenICam ExposureAuto / GainAuto).
 enum class CameraAuto { Off, Once, Continuous };
 
+/// [jxl] encoder: which JPEG XL encoder writes the frames (docs/encoding.md).
+enum class JxlEncoderChoice { Auto, Fast, Libjxl };
+
 struct CameraConfig {
     std::string name;                      ///< from [camera.NAME]: RGB, ACR, NIR, ...
     std::optional<CameraBackend> backend;  ///< backend = sim|aravis; unset: sim under --sim
@@ -118,6 +121,8 @@ struct Config {
         double distance = 0.0;  ///< [jxl] distance: [0, 25], 0 = lossless
         int effort = 1;         ///< [jxl] effort: [1, 9], 1
         int workers = 0;        ///< [jxl] workers: encoder threads [0, 64], 0 = one per core
+        /// [jxl] encoder: auto | fast | libjxl; auto = fast when distance 0 and effort 1
+        JxlEncoderChoice encoder = JxlEncoderChoice::Auto;
     } jxl;
 
     struct Mqtt {

@@ -112,6 +112,10 @@ std::optional<Issue> find_issue(const Config& c) {
                              "] backend = aravis requires device_id (the Aravis device id or the "
                              "camera's address)"};
     }
+    if (c.jxl.encoder == JxlEncoderChoice::Fast && (c.jxl.distance != 0.0 || c.jxl.effort != 1))
+        return Issue{"jxl", "encoder",
+                     "[jxl] encoder = fast is lossless with one fixed speed: it requires "
+                     "distance = 0 and effort = 1 (use encoder = libjxl for other settings)"};
     if (c.capture.control_code == 1 && !c.capture.target_heading)
         return Issue{"capture", "control_code",
                      "[capture] control_code = 1 (directed) requires target_heading in [0, 360)"};

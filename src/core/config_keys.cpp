@@ -153,6 +153,15 @@ std::vector<GlobalKey> capture_storage_jxl_keys() {
             FG_CFG(jxl.effort)),
         int_key<Config>({"jxl", "workers", "threads", "encoder threads; 0 = one per core"}, 0, 64,
                         FG_CFG(jxl.workers)),
+        enum_key<Config>(
+            {"jxl", "encoder", "",
+             "fast (our lossless encoder; needs distance 0, effort 1) or libjxl; auto = fast "
+             "when distance = 0 and effort = 1, else libjxl"},
+            std::vector<std::pair<std::string, JxlEncoderChoice>>{
+                {"auto", JxlEncoderChoice::Auto},
+                {"fast", JxlEncoderChoice::Fast},
+                {"libjxl", JxlEncoderChoice::Libjxl}},
+            FG_CFG(jxl.encoder), "auto"),
     };
 }
 

@@ -78,6 +78,22 @@ std::string validate_jxl_settings(const JxlSettings& settings) {
     return {};
 }
 
+JxlEncoderKind resolve_jxl_encoder(JxlEncoderChoice choice, double distance, int effort) {
+    switch (choice) {
+        case JxlEncoderChoice::Fast:
+            return JxlEncoderKind::Fast;
+        case JxlEncoderChoice::Libjxl:
+            return JxlEncoderKind::Libjxl;
+        case JxlEncoderChoice::Auto:
+            break;
+    }
+    return distance == 0.0 && effort == 1 ? JxlEncoderKind::Fast : JxlEncoderKind::Libjxl;
+}
+
+const char* jxl_encoder_name(JxlEncoderKind kind) {
+    return kind == JxlEncoderKind::Fast ? "fast" : "libjxl";
+}
+
 void JxlFrameEncoder::Deleter::operator()(JxlEncoderStruct* enc) const {
     JxlEncoderDestroy(enc);
 }
@@ -92,6 +108,16 @@ EncodeResult JxlFrameEncoder::encode(const Frame& frame, const JxlSettings& sett
     EncodeResult result;
     result.error = validate_for_encoding(frame, settings);
     if (!result.ok()) return result;
+    if (settings.encoder == JxlEncoderKind::Fast) {
+        if (settings.distance != 0.0) {
+            result.error = "the fast JPEG XL encoder is lossless only: distance must be 0, not " +
+                           std::to_string(settings.distance);
+            return result;
+        }
+        result.error = encode_fast(frame, result.bytes);
+        if (!result.ok()) result.bytes.clear();
+        return result;
+    }
     if (!enc_) {
         enc_.reset(JxlEncoderCreate(nullptr));
         if (!enc_) {
@@ -116,6 +142,14 @@ std::string JxlFrameEncoder::encode_into(const Frame& frame, const JxlSettings& 
     // Lossless frames here compress 2-4x: half the input usually avoids any regrowth.
     out.resize(std::max<std::size_t>(64 * 1024, frame.pixels.size() / 2));
     return drain_output(out);
+}
+
+std::string JxlFrameEncoder::encode_fast(const Frame& frame, std::vector<std::uint8_t>& out) {
+    // The orientation goes into the header, as with libjxl: the pixels stay in sensor order.
+    const fastjxl::ImageView view{frame.pixels.data(), frame.width, frame.height,
+                                  static_cast<unsigned>(channels(frame.format)),
+                                  frame.rotate == Rotation::Ccw90 ? 8U : 1U};
+    return fast_.encode(view, frame.pixels.size(), {}, out);
 }
 
 std::string JxlFrameEncoder::configure(const Frame& frame, const JxlSettings& settings) {

@@ -1,5 +1,6 @@
 #pragma once
-// One frame -> one JPEG XL codestream, with libjxl 0.7 (DESIGN.md part 4, docs/encoding.md).
+// One frame -> one JPEG XL codestream (DESIGN.md part 4, docs/encoding.md), with libjxl 0.7 or
+// with our own lossless encoder fastjxl (src/fastjxl, docs/fast-lossless.md): [jxl] encoder.
 //
 // Lossless (distance 0) stores the pixels bit-exact; otherwise JxlEncoderSetFrameDistance.
 // Rotation::Ccw90 is stored as JxlBasicInfo.orientation (decoders apply it); the pixels are
@@ -14,16 +15,31 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
 #include "core/frame.hpp"
+#include "fastjxl/fast_lossless_encoder.hpp"
 
 struct JxlEncoderStruct;  // libjxl's JxlEncoder, kept out of this header
 
 namespace fg {
 
+/// Which code writes the codestream.
+enum class JxlEncoderKind {
+    Fast,    ///< fastjxl: lossless only, one fixed speed (20-40x libjxl 0.7 effort 1)
+    Libjxl,  ///< libjxl 0.7: any distance and effort
+};
+
 struct JxlSettings {
     double distance = 0.0;  ///< 0 = lossless; (0, 25] = lossy, 1.0 is visually lossless
     int effort = 1;         ///< [1, 9]; lossless effort 7+ takes seconds per 5 MP frame
+    JxlEncoderKind encoder = JxlEncoderKind::Libjxl;
 };
+
+/// [jxl] encoder resolved: auto = fast when distance = 0 and effort = 1, else libjxl.
+JxlEncoderKind resolve_jxl_encoder(JxlEncoderChoice choice, double distance, int effort);
+
+/// "fast" or "libjxl", as the config file and the start-up log spell it.
+const char* jxl_encoder_name(JxlEncoderKind kind);
 
 /// Width and height as a viewer shows the frame: swapped when the orientation rotates it.
 struct DisplayedSize {
@@ -62,11 +78,13 @@ class JxlFrameEncoder {
     };
     std::string encode_into(const Frame& frame, const JxlSettings& settings,
                             std::vector<std::uint8_t>& out);
+    std::string encode_fast(const Frame& frame, std::vector<std::uint8_t>& out);
     std::string configure(const Frame& frame, const JxlSettings& settings);
     /// Fills `out` (pre-sized by the caller) with the codestream, growing it as needed.
     std::string drain_output(std::vector<std::uint8_t>& out);
 
     std::unique_ptr<JxlEncoderStruct, Deleter> enc_;
+    fastjxl::FastLosslessEncoder fast_;  ///< keeps its scratch buffers between frames
 };
 
 }  // namespace fg

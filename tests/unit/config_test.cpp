@@ -110,6 +110,7 @@ const std::vector<BadValue> kBadValues = {
     {"jxl", "distance", "25.1"},
     {"jxl", "effort", "10"},
     {"jxl", "workers", "65"},
+    {"jxl", "encoder", "turbo"},
     {"mqtt", "uri", "http://broker:1883"},
     {"mqtt", "keepalive_s", "4"},
     {"mqtt", "reconnect_max_s", "0.5"},
@@ -236,7 +237,7 @@ TEST(Config, UnknownKeySuggestsTheClosestOrTheRightSection) {
     std::string far = error_of("[jxl]\nquality = 90\n");
     EXPECT_THAT(far,
                 HasSubstr("config.ini:2: [jxl] quality = '90': unknown key in [jxl]; its keys are "
-                          "distance, effort, workers"));
+                          "distance, effort, workers, encoder"));
 }
 
 TEST(Config, DuplicateKeyAndSectionAreErrorsNamingBothLines) {
@@ -345,6 +346,18 @@ TEST(Config, CameraSectionErrors) {
         error_of("", {"camera.NIR.backend=aravis"}),
         HasSubstr(
             "--set camera.NIR.backend=aravis: [camera.NIR] backend = aravis requires device_id"));
+}
+
+TEST(Config, FastJxlEncoderWithLossyOrSlowerSettingsIsAnErrorNamingTheKey) {
+    EXPECT_THAT(error_of("[jxl]\nencoder = fast\ndistance = 1\n"),
+                HasSubstr("config.ini:2: [jxl] encoder = fast is lossless with one fixed speed: "
+                          "it requires distance = 0 and effort = 1"));
+    EXPECT_THAT(error_of("[jxl]\neffort = 3\nencoder = FAST\n"),
+                HasSubstr("config.ini:3: [jxl] encoder = fast"));
+    EXPECT_EQ(parse("[jxl]\nencoder = fast\n").jxl.encoder, JxlEncoderChoice::Fast);
+    EXPECT_EQ(parse("[jxl]\nencoder = libjxl\ndistance = 1\n").jxl.encoder,
+              JxlEncoderChoice::Libjxl);
+    EXPECT_EQ(parse("[jxl]\ndistance = 1\n").jxl.encoder, JxlEncoderChoice::Auto);
 }
 
 TEST(Config, DirectedStartNeedsATargetHeading) {
