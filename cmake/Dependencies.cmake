@@ -4,11 +4,12 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(spdlog REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+# libjxl: the encoder (io) and, in the fuzz build, the decoder fast_lossless_fuzz checks against.
+pkg_check_modules(JXL REQUIRED IMPORTED_TARGET libjxl libjxl_threads)
 
 if(NOT FG_FUZZ_ONLY)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
     find_package(PahoMqttCpp REQUIRED)
-    pkg_check_modules(JXL REQUIRED IMPORTED_TARGET libjxl libjxl_threads)
     # Aravis 0.8 (GenICam cameras); its .pc also needs libusb-1.0-0-dev.
     pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
     # --display: OpenCV highgui (Qt backend on Debian 12) for the window, X11 to check that

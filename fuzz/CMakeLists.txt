@@ -10,3 +10,5 @@ foreach(file ${files})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${name} PRIVATE fg_core)
 endforeach()
+# The fast encoder's target also needs the encoder and libjxl's decoder as the oracle.
+target_link_libraries(fast_lossless_fuzz PRIVATE fg_fastjxl PkgConfig::JXL)
