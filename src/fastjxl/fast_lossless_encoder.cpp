@@ -49,19 +49,39 @@ void run_tasks(std::size_t n, unsigned threads, const Fn& fn) {
 }
 
 // YCoCg-R: the lifting steps that RCT type 6 undoes exactly.
+__attribute__((always_inline)) inline void forward_rct_body(const std::uint8_t* rgb,
+                                                            std::size_t pixels, std::int16_t* y,
+                                                            std::int16_t* co, std::int16_t* cg) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const auto r = static_cast<std::int16_t>(rgb[3 * i]);
+        const auto g = static_cast<std::int16_t>(rgb[3 * i + 1]);
+        const auto b = static_cast<std::int16_t>(rgb[3 * i + 2]);
+        const auto o = static_cast<std::int16_t>(r - b);
+        const auto tmp = static_cast<std::int16_t>(b + (o >> 1));
+        const auto c = static_cast<std::int16_t>(g - tmp);
+        y[i] = static_cast<std::int16_t>(tmp + (c >> 1));
+        co[i] = o;
+        cg[i] = c;
+    }
+}
+
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) void forward_rct_avx2(const std::uint8_t* rgb, std::size_t pixels,
+                                                      std::int16_t* y, std::int16_t* co,
+                                                      std::int16_t* cg) {
+    forward_rct_body(rgb, pixels, y, co, cg);
+}
+#endif
+
 void forward_rct(const std::uint8_t* rgb, std::size_t pixels, std::int16_t* y, std::int16_t* co,
                  std::int16_t* cg) {
-    for (std::size_t i = 0; i < pixels; ++i) {
-        const int r = rgb[3 * i];
-        const int g = rgb[3 * i + 1];
-        const int b = rgb[3 * i + 2];
-        const int o = r - b;
-        const int tmp = b + (o >> 1);
-        const int c = g - tmp;
-        y[i] = static_cast<std::int16_t>(tmp + (c >> 1));
-        co[i] = static_cast<std::int16_t>(o);
-        cg[i] = static_cast<std::int16_t>(c);
+#if defined(__x86_64__)
+    if (simd_in_use()) {
+        forward_rct_avx2(rgb, pixels, y, co, cg);
+        return;
     }
+#endif
+    forward_rct_body(rgb, pixels, y, co, cg);
 }
 
 }  // namespace
