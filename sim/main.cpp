@@ -7,6 +7,7 @@
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <sysexits.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
@@ -29,9 +30,6 @@
 namespace po = boost::program_options;
 
 namespace {
-
-constexpr int kExitUsage = 64;
-constexpr int kExitOsErr = 71;
 
 struct SimOptions {
     fg::Config::Sim physics;
@@ -122,7 +120,7 @@ std::variant<SimOptions, int> parse(int argc, char** argv) {
             o.travel == "limited" ? fg::Travel::Limited : fg::Travel::Continuous;
     } catch (const po::error& e) {
         std::cerr << "firegimbal-sim: " << e.what() << " (see --help)\n";
-        return kExitUsage;
+        return EX_USAGE;
     }
     return o;
 }
@@ -174,6 +172,6 @@ int main(int argc, char** argv) {
         return run(std::get<SimOptions>(parsed));
     } catch (const std::exception& e) {
         std::cerr << "firegimbal-sim: " << e.what() << "\n";
-        return kExitOsErr;
+        return EX_OSERR;
     }
 }

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/sweep_plan_travel.hpp"
+#include "core/text.hpp"
 
 namespace fg {
 
@@ -21,14 +22,6 @@ constexpr double kHumidPeriodS = 900.0;
 
 double seconds(Clock::duration d) {
     return std::chrono::duration<double>(d).count();
-}
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-        s.remove_prefix(1);
-    return s;
 }
 
 /// "kd<h>": the number after kd, parsed whole and finite, or nothing.
@@ -53,15 +46,8 @@ double sign(double x) {
 
 }  // namespace
 
-double wrap_heading(double deg) {
-    double h = std::fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h >= 360.0) h = 0.0;  // -1e-15 + 360 rounds to 360
-    return h;
-}
-
 double shortest_delta(double from, double to) {
-    double d = wrap_heading(to - from);  // [0, 360)
+    double d = normalize_heading(to - from);  // [0, 360)
     if (d > 180.0) d -= 360.0;
     return d;
 }
@@ -74,7 +60,7 @@ MotorModel::MotorModel(const Config::Sim& physics, int stationary_is_moving,
         throw std::invalid_argument(
             "MotorModel: slew_deg_s, accel_deg_s2 and step_deg must be > 0, settle_ms >= 0");
     }
-    axis_.pos = axis_.target = wrap_heading(start_heading_deg);
+    axis_.pos = axis_.target = normalize_heading(start_heading_deg);
     axis_.t = start;
 }
 
@@ -94,13 +80,14 @@ bool MotorModel::apply(std::string_view line) {
             return true;
         }
         // Past the cable limit: back to the other limit, the long way.
-        double next = wrap_heading(axis_.target + physics_.step_deg);
+        double next = normalize_heading(axis_.target + physics_.step_deg);
         if (unreachable_reason(next, travel_)) next = travel_.limit_min_deg;
-        drive_to_unwrapped(axis_.target + travel_delta(wrap_heading(axis_.target), next, travel_));
+        drive_to_unwrapped(axis_.target +
+                           travel_delta(normalize_heading(axis_.target), next, travel_));
         return true;
     }
     if (const auto h = parse_kd(line)) {
-        drive_to_unwrapped(axis_.pos + travel_delta(wrap_heading(axis_.pos), *h, travel_));
+        drive_to_unwrapped(axis_.pos + travel_delta(normalize_heading(axis_.pos), *h, travel_));
         return true;
     }
     if (is_homing_step(line)) {
@@ -153,7 +140,7 @@ void MotorModel::step(double dt) {
         return;
     }
     // Stop exactly on the target and fold the unwrapped scale back into [0, 360).
-    axis_.pos = axis_.target = wrap_heading(axis_.target);
+    axis_.pos = axis_.target = normalize_heading(axis_.target);
     axis_.vel = 0.0;
     axis_.stepping = false;
     axis_.stopped_at = axis_.t;
@@ -171,11 +158,11 @@ double MotorModel::settle_offset(TimePoint now) const {
 }
 
 double MotorModel::heading(TimePoint now) const {
-    return wrap_heading(axis_.pos + settle_offset(now));
+    return normalize_heading(axis_.pos + settle_offset(now));
 }
 
 double MotorModel::target() const {
-    return wrap_heading(axis_.target);
+    return normalize_heading(axis_.target);
 }
 
 MotorTelemetry MotorModel::telemetry(TimePoint now) const {

@@ -110,8 +110,6 @@ class MotorModel {
     SimFaults faults_;
 };
 
-/// Normalises any finite angle to [0, 360).
-double wrap_heading(double deg);
 /// The signed shortest rotation from `from` to `to`, in (-180, 180].
 double shortest_delta(double from, double to);
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/heading.hpp"
+
 namespace fg {
 namespace {
 
@@ -49,14 +51,8 @@ float smoothstep01(float t) {
     return t * t * (3.0f - 2.0f * t);
 }
 
-double wrap360(double deg) {
-    double d = std::fmod(deg, 360.0);
-    if (d < 0) d += 360.0;
-    return d >= 360.0 ? 0.0 : d;  // fmod of a tiny negative can round up to 360
-}
-
 double wrap180(double deg) {
-    double d = wrap360(deg);
+    double d = normalize_heading(deg);
     return d >= 180.0 ? d - 360.0 : d;
 }
 
@@ -243,7 +239,7 @@ std::vector<NoiseTap> make_taps(NoiseOctave& o, const std::vector<double>& az_un
 std::vector<Column> make_columns(const Terrain& t, const SceneParams& p, double heading,
                                  std::uint32_t w, LandNoise& noise) {
     const double px = p.fov_deg / w;
-    const double bearing = wrap360(p.smoke_bearing_deg);
+    const double bearing = normalize_heading(p.smoke_bearing_deg);
     std::vector<double> az(w);  // unwrapped, so lattice cells increase left to right
     for (std::uint32_t x = 0; x < w; ++x)
         az[x] = heading + (x + 0.5 - w / 2.0) * px;
@@ -253,7 +249,7 @@ std::vector<Column> make_columns(const Terrain& t, const SceneParams& p, double 
     const auto fine = make_taps(noise.fine, az);
     std::vector<Column> cols(w);
     for (std::uint32_t x = 0; x < w; ++x) {
-        double a = wrap360(az[x]);
+        double a = normalize_heading(az[x]);
         cols[x] = {static_cast<float>(ridge_at(t.near, a)),
                    static_cast<float>(ridge_at(t.far, a)),
                    static_cast<float>(wrap180(a - bearing)),
@@ -286,7 +282,8 @@ std::vector<Row> make_rows(const Terrain& t, const SceneParams& p, std::uint32_t
                            std::uint32_t h) {
     std::vector<Row> rows(h);
     const double px = p.fov_deg / w;
-    const double base_el = ridge_at(t.near, wrap360(p.smoke_bearing_deg)) - kPlumeBelowSkylineDeg;
+    const double base_el =
+        ridge_at(t.near, normalize_heading(p.smoke_bearing_deg)) - kPlumeBelowSkylineDeg;
     for (std::uint32_t y = 0; y < h; ++y) {
         double el = kCentreElevationDeg + (h / 2.0 - y - 0.5) * px;
         Row& r = rows[y];
@@ -352,7 +349,7 @@ void validate(const SceneParams& p, double heading, std::uint32_t w, std::uint32
 }  // namespace
 
 double skyline_elevation_deg(std::uint32_t seed, double azimuth_deg) {
-    return ridge_at(make_terrain(seed).near, wrap360(azimuth_deg));
+    return ridge_at(make_terrain(seed).near, normalize_heading(azimuth_deg));
 }
 
 void render_scene(const SceneParams& p, double heading_deg, PixelFormat fmt, std::uint32_t w,
@@ -360,7 +357,7 @@ void render_scene(const SceneParams& p, double heading_deg, PixelFormat fmt, std
     validate(p, heading_deg, w, h);
     const Terrain terrain = make_terrain(p.seed);
     LandNoise noise;
-    const auto cols = make_columns(terrain, p, wrap360(heading_deg), w, noise);
+    const auto cols = make_columns(terrain, p, normalize_heading(heading_deg), w, noise);
     const auto rows = make_rows(terrain, p, w, h);
     const float inv_px = static_cast<float>(w / p.fov_deg);
     const bool mono = fmt == PixelFormat::Mono8;

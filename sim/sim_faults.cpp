@@ -4,16 +4,10 @@
 #include <cmath>
 #include <system_error>
 
+#include "core/text.hpp"
+
 namespace fg {
 namespace {
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-        s.remove_prefix(1);
-    return s;
-}
 
 std::optional<bool> on_off(std::string_view v) {
     if (v == "on" || v == "1") return true;

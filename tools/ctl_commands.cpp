@@ -11,6 +11,7 @@
 
 #include "core/command_message.hpp"
 #include "core/messages.hpp"
+#include "io/wall_clock.hpp"
 
 namespace fg::ctl {
 namespace {
@@ -19,9 +20,7 @@ namespace {
 std::string fresh_id() {
     char host[64] = {};
     ::gethostname(host, sizeof host - 1);
-    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                        std::chrono::system_clock::now().time_since_epoch())
-                        .count();
+    const UnixMs ms = unix_now_ms();
     std::random_device rd;
     return "ctl-" + std::string(host) + "-" + std::to_string(::getpid()) + "-" +
            std::to_string(ms) + "-" + std::to_string(rd() % 100000);
@@ -60,7 +59,7 @@ int run_command(const Options& o, Client& client) {
         ack = parse_ack(m.payload);
         return ack && ack->id == id;
     };
-    const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
+    const auto timeout = ms_from_seconds(o.timeout_s);
     if (!client.next(matching, timeout)) {
         std::ostringstream why;
         why << "no CommandAck from tower " << o.tower << " within " << o.timeout_s

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <thread>
 
+#include "core/time.hpp"
 #include "ctl_client.hpp"
 #include "ctl_commands.hpp"
 #include "ctl_events.hpp"
@@ -41,7 +42,7 @@ int dispatch(const Options& o, Client& client) {
 }
 
 int run(const Options& o, const sigset_t& stop_signals) {
-    const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
+    const auto timeout = fg::ms_from_seconds(o.timeout_s);
     Client client(o.connection, timeout);
     std::thread([&client, stop_signals] {
         int sig = 0;

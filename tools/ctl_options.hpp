@@ -4,6 +4,8 @@
 // operator on the tower needs no flags at all. Precedence: built-in defaults <
 // the config file < flags.
 
+#include <sysexits.h>
+
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,10 +16,10 @@ namespace fg::ctl {
 /// Exit codes (sysexits.h where one fits); docs/firegimbalctl.md.
 inline constexpr int kExOk = 0;
 inline constexpr int kExRefused = 1;  ///< the tower answered ok:false
-inline constexpr int kExUsage = 64;
-inline constexpr int kExUnavailable = 69;  ///< broker unreachable or connection lost
-inline constexpr int kExTimeout = 75;      ///< no answer in time (EX_TEMPFAIL)
-inline constexpr int kExConfig = 78;
+inline constexpr int kExUsage = EX_USAGE;
+inline constexpr int kExUnavailable = EX_UNAVAILABLE;  ///< broker unreachable or connection lost
+inline constexpr int kExTimeout = EX_TEMPFAIL;         ///< no answer in time
+inline constexpr int kExConfig = EX_CONFIG;
 inline constexpr int kExInterrupted = 130;
 
 /// A failure that ends the program: the message for stderr and the exit code.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/messages.hpp"
+#include "core/time.hpp"
 
 namespace fg::ctl {
 namespace {
@@ -75,7 +76,7 @@ int run_status(const Options& o, Client& client) {
     client.subscribe(availability_topic);
     client.subscribe(status_topic);
     std::string availability;
-    const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
+    const auto timeout = ms_from_seconds(o.timeout_s);
     long shown = 0;
     while (true) {
         const auto m = client.next(

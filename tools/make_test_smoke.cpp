@@ -10,6 +10,8 @@
 // same libjxl version gives the same bytes. Exit 0 on success, 64 for a bad
 // argument, 1 when rendering, encoding or writing fails.
 
+#include <sysexits.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -20,8 +22,6 @@
 #include "sim/scene_renderer.hpp"
 
 namespace {
-
-constexpr int kExUsage = 64;
 
 struct Args {
     std::string out;
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         std::cerr << "make_test_smoke: " << e.what()
                   << "\nusage: make_test_smoke OUT.jxl [--width W] [--height H] [--distance D] "
                      "[--effort E]\n";
-        return kExUsage;
+        return EX_USAGE;
     }
     try {
         const fg::SceneParams scene;  // the sim's defaults: plume at 123.4 degrees, seed 1

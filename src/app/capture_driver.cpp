@@ -5,16 +5,9 @@
 #include <chrono>
 #include <type_traits>
 
+#include "io/wall_clock.hpp"
+
 namespace fg {
-
-namespace {
-
-UnixMs unix_now_ms() {
-    using namespace std::chrono;
-    return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 CaptureDriver::CaptureDriver(boost::asio::io_context& io, CycleSettings settings,
                              HealthSettings health, Hooks hooks)

@@ -8,7 +8,7 @@
 namespace fg {
 
 CommandHandler::CommandHandler(Hooks hooks)
-    : hooks_(std::move(hooks)), log_limiter_(std::chrono::milliseconds(60000)) {}
+    : hooks_(std::move(hooks)), log_limiter_(std::chrono::minutes(1), 1) {}
 
 void CommandHandler::on_message(const std::string& payload, bool retained) {
     auto parsed = parse_command(payload);
@@ -34,10 +34,10 @@ void CommandHandler::on_message(const std::string& payload, bool retained) {
     const bool before_execute = retained || std::holds_alternative<CommandRejection>(parsed);
     if (!result.ok && before_execute) {
         ++refused_;
-        if (log_limiter_.allow(Clock::now())) {
+        if (log_limiter_.allow("refused", Clock::now())) {
             spdlog::warn("mqtt: Command {} refused: {} (payload \"{}\"; {} similar suppressed)",
                          describe_id(id), result.error, escape_payload(payload, 64),
-                         log_limiter_.take_suppressed());
+                         log_limiter_.take_suppressed("refused"));
         }
     }
     hooks_.publish_ack(ack_json(id, result));

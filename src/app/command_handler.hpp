@@ -38,7 +38,7 @@ class CommandHandler {
 
   private:
     Hooks hooks_;
-    RateLimiter log_limiter_;
+    KeyedRateLimiter log_limiter_;
     std::uint64_t refused_ = 0;
 };
 

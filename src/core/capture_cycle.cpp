@@ -61,10 +61,6 @@ CycleSettings validated(CycleSettings s) {
     return s;
 }
 
-double normalized_heading(double deg) {
-    return deg >= 360.0 ? deg - 360.0 : deg;
-}
-
 std::string describe(ControlMode mode, const std::optional<double>& target) {
     std::string s = to_string(mode);
     if (mode == ControlMode::Point && target) s += " " + format_deg(*target) + " deg";
@@ -291,7 +287,7 @@ void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
             break;
         case ControlMode::Point:
             // Never given a target: hold where the gimbal is, and keep holding there.
-            if (!target_) target_ = normalized_heading(last_->hdg);
+            if (!target_) target_ = normalize_heading(last_->hdg);
             send_first_leg(*target_, out);
             break;
         case ControlMode::Pause:

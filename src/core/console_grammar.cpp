@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/text.hpp"
+
 namespace fg {
 
 namespace {
@@ -69,14 +71,7 @@ void skip_blanks(Iter& it, Iter last) {
 
 // [it, last) without leading and trailing blanks.
 std::string_view rest_trimmed(Iter it, Iter last) {
-    skip_blanks(it, last);
-    Iter end = last;
-    while (end != it) {
-        Iter probe = end - 1;
-        if (!x3::parse(probe, end, blank)) break;
-        --end;
-    }
-    return {it, static_cast<std::size_t>(end - it)};
+    return trim(std::string_view(it, static_cast<std::size_t>(last - it)));
 }
 
 ConsoleError error(std::string message) {

@@ -5,23 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text.hpp"
+
 namespace fg {
 namespace {
 
-bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
-}
-
 bool is_digit(char c) {
     return c >= '0' && c <= '9';
-}
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && is_space(s.front()))
-        s.remove_prefix(1);
-    while (!s.empty() && is_space(s.back()))
-        s.remove_suffix(1);
-    return s;
 }
 
 // Length of the UTF-8 sequence starting at s[i], or 0 when it is malformed

@@ -73,7 +73,7 @@ int SweepPlan::captures() const {
 Millis SweepPlan::dwell() const {
     const double s =
         s_.kind == SweepKind::Firmware ? s_.dwell_s : s_.stops[index_].dwell_s.value_or(s_.dwell_s);
-    return Millis(std::llround(s * 1000.0));
+    return ms_from_seconds(s);
 }
 
 bool SweepPlan::on_captured() {

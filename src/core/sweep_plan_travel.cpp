@@ -36,13 +36,6 @@ std::string deg(double d) {
 
 }  // namespace
 
-double normalize_heading(double deg) {
-    double h = std::fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h >= 360.0) h = 0.0;  // -1e-15 + 360 rounds to 360
-    return h + 0.0;           // no -0
-}
-
 std::optional<std::string> unreachable_reason(double heading_deg, const TravelSettings& t) {
     if (t.travel == Travel::Continuous) return std::nullopt;
     if (arc_position(heading_deg, t) <= arc_span(t) + kArcEpsilon) return std::nullopt;

@@ -13,15 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "core/heading.hpp"  // normalize_heading, used by every caller of route()
 #include "core/sweep_plan_types.hpp"
 
 namespace fg {
 
 /// Longest leg of a route: well under 180 so the short way of each leg is unambiguous.
 inline constexpr double kMaxLegDeg = 170.0;
-
-/// Any finite angle to [0, 360).
-double normalize_heading(double deg);
 
 /// Why `heading_deg` cannot be reached on this mount ("heading 5.00 deg is beyond the
 /// cable limit: allowed [20.00, 340.00] clockwise"), or nullopt when it can.

@@ -13,6 +13,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "core/rate_limiter.hpp"
 #include "io/tls_diagnosis.hpp"
 
 namespace fg {
@@ -155,8 +156,7 @@ struct PahoMqttLink::Core : std::enable_shared_from_this<Core> {
     bool stopping = false;
     std::uint64_t attempt = 0;  // tags connect tokens so a stale outcome is ignored
     std::size_t uri_index = 0;
-    std::string last_failure;  // logged on change, on a refused login, or each minute
-    std::chrono::steady_clock::time_point last_failure_logged{};
+    KeyedRateLimiter failure_log{std::chrono::minutes(1), 16};  // one key per reason
     std::uint64_t failures_in_row = 0;
     std::string tls_error;      // diagnose_tls's verdict for diagnosed_uri
     std::string diagnosed_uri;  // cleared on success, so a new failure is diagnosed again
@@ -275,19 +275,16 @@ void PahoMqttLink::Core::on_connect_done(std::uint64_t id, bool ok, std::string 
     schedule_retry();
 }
 
-// Every failure goes to the handler; the log gets it when it changes, every
-// time for a refused login (the credentials are wrong now, not just once),
-// and otherwise once a minute with a count, so a long outage stays readable.
+// Every failure goes to the handler; the log gets each reason when it is new,
+// every time for a refused login (the credentials are wrong now, not just once),
+// and otherwise once a minute per reason, so a long outage stays readable.
 void PahoMqttLink::Core::report_connect_failure(const std::string& uri, const std::string& reason) {
     ++failures_in_row;
-    const auto now = std::chrono::steady_clock::now();
     const bool login = reason.find("refused") != std::string::npos;
-    if (reason != last_failure || login || now - last_failure_logged > std::chrono::minutes(1)) {
+    if (failure_log.allow(reason, Clock::now()) || login) {
         spdlog::warn("MQTT: cannot connect to {}: {} (attempt {}); retrying every {}..{} ms", uri,
                      reason, failures_in_row, settings.reconnect_min.count(),
                      settings.reconnect_max.count());
-        last_failure = reason;
-        last_failure_logged = now;
     }
     if (handlers.on_connect_failed) handlers.on_connect_failed(uri, reason);
 }
@@ -326,7 +323,7 @@ void PahoMqttLink::Core::on_connected_now() {
     is_connected = true;
     diagnosed_uri.clear();
     tls_error.clear();
-    last_failure.clear();
+    failure_log = KeyedRateLimiter{std::chrono::minutes(1), 16};  // a new outage logs afresh
     failures_in_row = 0;
     backoff = settings.reconnect_min;
     spdlog::info("MQTT: connected to {} as {}", settings.uris[uri_index], settings.client_id);

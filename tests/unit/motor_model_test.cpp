@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/heading.hpp"
+
 namespace fg {
 namespace {
 
@@ -231,10 +233,11 @@ TEST(MotorModel, RejectsNonPositivePhysics) {
 }
 
 TEST(WrapHeading, StaysInRange) {
-    EXPECT_DOUBLE_EQ(wrap_heading(360.0), 0.0);
-    EXPECT_DOUBLE_EQ(wrap_heading(-1e-15), 0.0);
-    EXPECT_DOUBLE_EQ(wrap_heading(-90.0), 270.0);
-    EXPECT_DOUBLE_EQ(wrap_heading(725.0), 5.0);
+    EXPECT_DOUBLE_EQ(normalize_heading(360.0), 0.0);
+    EXPECT_DOUBLE_EQ(normalize_heading(-1e-15), 0.0);
+    EXPECT_FALSE(std::signbit(normalize_heading(-0.0)));
+    EXPECT_DOUBLE_EQ(normalize_heading(-90.0), 270.0);
+    EXPECT_DOUBLE_EQ(normalize_heading(725.0), 5.0);
     EXPECT_DOUBLE_EQ(shortest_delta(350.0, 10.0), 20.0);
     EXPECT_DOUBLE_EQ(shortest_delta(10.0, 350.0), -20.0);
     EXPECT_DOUBLE_EQ(shortest_delta(0.0, 180.0), 180.0);

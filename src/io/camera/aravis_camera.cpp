@@ -101,7 +101,7 @@ bool AravisCamera::wait_backoff(std::stop_token& stop, milliseconds delay) {
 // Camera thread: open, serve, and reopen with backoff until stopped.
 void AravisCamera::run(std::stop_token stop) {
     milliseconds backoff = kFirstBackoff;
-    const milliseconds cap(static_cast<long>(config_.reopen_max_s * 1000.0));
+    const milliseconds cap = ms_from_seconds(config_.reopen_max_s);
     bool was_open = false;
     while (!stop.stop_requested()) {
         std::unique_ptr<AravisSession> session;
@@ -110,9 +110,9 @@ void AravisCamera::run(std::stop_token stop) {
             session = std::make_unique<AravisSession>(config_, [this] { note_lost(); });
         } catch (const AravisError& e) {
             ++open_failures_;
-            if (log_limit_.allow(Clock::now()))
+            if (log_limit_.allow("open", Clock::now()))
                 spdlog::warn("{} (retrying; {} similar suppressed)", e.what(),
-                             log_limit_.take_suppressed());
+                             log_limit_.take_suppressed("open"));
             set_state(false, e.what());
             // A format or feature the camera lacks will not appear by itself: retry slowly.
             if (!wait_backoff(stop, e.config_fault() ? cap : backoff)) break;
@@ -194,11 +194,11 @@ std::string AravisCamera::handle(AravisSession& session, const TriggerTag& tag) 
     }
     if (tag.keep) {
         ++failed_;
-        if (log_limit_.allow(Clock::now()))
+        if (log_limit_.allow("frame", Clock::now()))
             spdlog::warn(
                 "camera {}: cycle {} frame not saved after {} attempt(s): {} ({} similar "
                 "suppressed)",
-                config_.name, tag.cycle, attempts, problem, log_limit_.take_suppressed());
+                config_.name, tag.cycle, attempts, problem, log_limit_.take_suppressed("frame"));
     }
     return {};
 }

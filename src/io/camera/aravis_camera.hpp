@@ -69,8 +69,8 @@ class AravisCamera final : public Camera {
 
     const CameraConfig config_;
     Handlers handlers_;  // written before the thread starts, then read only by it
-    RateLimiter log_limit_{Millis{60000}};  // camera thread only
-    int timeouts_in_row_ = 0;               // camera thread only
+    KeyedRateLimiter log_limit_{std::chrono::minutes(1), 2};  // camera thread only
+    int timeouts_in_row_ = 0;                                 // camera thread only
 
     mutable std::mutex mutex_;
     std::condition_variable_any wake_;

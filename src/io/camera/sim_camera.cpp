@@ -96,9 +96,10 @@ void SimCamera::deliver(const TriggerTag& tag) {
         ++delivered_;
     } catch (const std::exception& e) {
         ++failed_;
-        if (failure_log_.allow(Clock::now()))
+        if (failure_log_.allow("frame", Clock::now()))
             spdlog::warn("sim camera {}: frame for cycle {} failed: {} ({} similar suppressed)",
-                         settings_.name, tag.cycle, e.what(), failure_log_.take_suppressed());
+                         settings_.name, tag.cycle, e.what(),
+                         failure_log_.take_suppressed("frame"));
     }
 }
 

@@ -78,7 +78,7 @@ class SimCamera final : public Camera {
     const SimCameraSettings settings_;
     const std::function<double()> heading_source_;
     Handlers handlers_;  // written before the worker starts, then read only by it
-    RateLimiter failure_log_{Millis{60000}};  // worker thread only
+    KeyedRateLimiter failure_log_{std::chrono::minutes(1), 1};  // worker thread only
 
     mutable std::mutex mutex_;
     std::condition_variable_any wake_;
