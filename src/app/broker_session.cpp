@@ -2,64 +2,22 @@
 
 #include <spdlog/spdlog.h>
 
-#include <fstream>
 #include <stdexcept>
 #include <utility>
+
+#include "app/component_settings.hpp"
+#include "core/config_check.hpp"
+#include "io/wall_clock.hpp"
 
 namespace fg {
 
 namespace {
 
 constexpr std::size_t kMaxInFlight = 1000;
-const std::vector<std::string> kControlLeaves = {"ControlCode", "TargetHDG", "Command"};
-
-UnixMs unix_now() {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
-
-// Checked once at start-up (a typo fails fast); the link re-reads it on every
-// connect attempt so a corrected or rotated password needs no restart.
-void check_password_file(const std::string& path) {
-    if (path.empty()) return;
-    std::ifstream in(path);
-    if (!in) throw ConfigError("[mqtt] password_file = '" + path + "': cannot be read");
-}
-
-std::chrono::milliseconds ms(double s) {
-    return std::chrono::milliseconds(static_cast<long>(s * 1000.0));
-}
-
-MqttSettings link_settings(const Config& c) {
-    MqttSettings s;
-    s.uris = c.mqtt.uris;
-    s.client_id = c.mqtt.client_id.empty() ? "firegimbal-" + c.tower.name : c.mqtt.client_id;
-    s.username = c.mqtt.username;
-    check_password_file(c.mqtt.password_file);
-    s.password_file = c.mqtt.password_file;
-    s.ca_file = c.mqtt.ca_file;
-    s.cert_file = c.mqtt.cert_file;
-    s.key_file = c.mqtt.key_file;
-    s.verify_hostname = c.mqtt.verify_hostname;
-    s.mqtt_version = c.mqtt.version;
-    s.clean_session = false;  // persistent: the broker keeps our subscriptions while we are away
-    s.keepalive_s = c.mqtt.keepalive_s;
-    s.reconnect_min = ms(c.mqtt.reconnect_min_s);
-    s.reconnect_max = ms(c.mqtt.reconnect_max_s);
-    s.availability_topic = topic_for(c.tower.name, "Availability");
-    for (const auto& leaf : kControlLeaves)
-        s.subscriptions.push_back(topic_for(c.tower.name, leaf));
-    return s;
-}
-
-std::string outbox_dir(const Config& c) {
-    return c.mqtt.outbox_dir.empty() ? c.storage.root + "/.outbox" : c.mqtt.outbox_dir;
-}
 
 std::unique_ptr<OutboxStore> open_store(const Config& c) {
     try {
-        return std::make_unique<OutboxStore>(outbox_dir(c));
+        return std::make_unique<OutboxStore>(effective_outbox_dir(c));
     } catch (const std::runtime_error& e) {
         throw ConfigError(std::string("[mqtt] outbox_dir: ") + e.what());
     }
@@ -91,12 +49,12 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
         on_connect_failed(uri, reason);
     };
     try {
-        link_ = make_link(link_settings(config), std::move(h));
+        link_ = make_link(mqtt_link_settings(config), std::move(h));
     } catch (const std::invalid_argument& e) {
         throw ConfigError(e.what());
     }
     state_.uri = config.mqtt.uris.empty() ? "" : config.mqtt.uris.front();
-    state_.disconnected_since = unix_now();
+    state_.disconnected_since = unix_now_ms();
     restore_from_journal();
 }
 
@@ -210,7 +168,7 @@ void BrokerSession::on_disconnected(const std::string& reason) {
     outbox_.connection_lost();
     seq_by_publish_id_.clear();
     state_.connected = false;
-    state_.disconnected_since = unix_now();
+    state_.disconnected_since = unix_now_ms();
     state_.last_error = reason;
     state_.last_error_at = state_.disconnected_since;
     hooks_.on_connection(false, reason);
@@ -222,7 +180,7 @@ void BrokerSession::on_connect_failed(const std::string& uri, const std::string&
     ++state_.failed_connects;
     state_.uri = uri;
     state_.last_error = "cannot connect to " + uri + ": " + reason;
-    state_.last_error_at = unix_now();
+    state_.last_error_at = unix_now_ms();
     hooks_.on_connection(false, state_.last_error);
 }
 

@@ -36,12 +36,12 @@ std::string read_all(const std::string& path) {
 
 }  // namespace
 
-Config load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
-    return parse_config(read_all(path), path, overrides);
+LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+    return load_config(read_all(path), path, overrides);
 }
 
-Config default_config(const std::vector<std::string>& overrides) {
-    return parse_config("", "(built-in defaults)", overrides);
+LoadedConfig default_config(const std::vector<std::string>& overrides) {
+    return load_config("", "(built-in defaults)", overrides);
 }
 
 }  // namespace fg

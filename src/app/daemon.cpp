@@ -3,171 +3,17 @@
 #include <spdlog/spdlog.h>
 
 #include <boost/asio/post.hpp>
-#include <csignal>
-#include <filesystem>
-#include <thread>
 
-#include "app/rendered_scene.hpp"
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "core/telemetry_codec.hpp"
 #include "fg/version.hpp"
-#include "io/camera/camera_factory.hpp"
 
 namespace fg {
 
-namespace {
-
 using std::chrono::milliseconds;
 
-milliseconds ms_from_s(double s) {
-    return milliseconds(static_cast<long>(s * 1000.0));
-}
-
-CycleSettings cycle_settings(const Config& c) {
-    CycleSettings s;
-    s.interval = ms_from_s(c.capture.interval_s);
-    s.settle_frames = c.capture.settle_frames;
-    s.trigger_spacing = milliseconds(c.capture.trigger_spacing_ms);
-    s.stationary_is_moving = c.motion.stationary_is_moving;
-    s.heading_tolerance_deg = c.motion.heading_tolerance_deg;
-    s.stable_samples = c.motion.stable_samples;
-    s.stop_delay = milliseconds(c.motion.stop_delay_ms);
-    s.stop_timeout = ms_from_s(c.motion.stop_timeout_s);
-    s.plan = sweep_plan_settings(c);
-    s.travel = travel_settings(c);
-    s.resume_after = ms_from_s(c.sweep.resume_after_s);
-    return s;
-}
-
-// CaptureCycle refuses inconsistent timing (e.g. a stop timeout not longer
-// than the stop delay); at start-up that is a configuration error.
-CycleSettings checked_cycle_settings(const Config& c) {
-    if (auto problem = sweep_config_problem(c)) throw ConfigError(*problem);
-    const CycleSettings s = cycle_settings(c);
-    try {
-        CaptureCycle probe(s);
-    } catch (const std::invalid_argument& e) {
-        throw ConfigError(std::string("[motion]/[capture] timing: ") + e.what());
-    }
-    return s;
-}
-
-int worker_count(int configured) {
-    if (configured > 0) return configured;
-    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
-// With no [camera.*] section, --sim uses RGB, ACR and NIR simulated cameras.
-std::vector<CameraConfig> cameras_to_run(const Config& c, bool sim) {
-    if (!c.cameras.empty() || !sim) return c.cameras;
-    std::vector<CameraConfig> v;
-    for (const char* name : {"RGB", "ACR", "NIR"}) {
-        CameraConfig cam;
-        cam.name = name;
-        cam.pixel_format = cam.name == "RGB" ? PixelFormat::RGB8 : PixelFormat::Mono8;
-        v.push_back(cam);
-    }
-    return v;
-}
-
-}  // namespace
-
-Daemon::Daemon(DaemonOptions options)
-    : opt_(std::move(options)),
-      signals_(io_, SIGINT, SIGTERM),
-      status_timer_(io_),
-      started_(Clock::now()),
-      log_limiter_(milliseconds(60000), 256) {
-    const Config& c = opt_.config;
-    std::error_code ec;
-    std::filesystem::create_directories(c.storage.root, ec);
-    if (ec) {
-        throw ConfigError("[storage] root = '" + c.storage.root + "': cannot create (" +
-                          ec.message() + ")");
-    }
-    if (opt_.sim) sim_ = std::make_unique<SimTower>(c);
-    if (cameras_to_run(c, opt_.sim).empty()) {
-        throw ConfigError("no [camera.NAME] section: configure 1 to 4 cameras, or run with --sim");
-    }
-    SerialSettings ss;
-    ss.device = sim_ ? sim_->device_path() : c.serial.device;
-    serial_device_ = ss.device;
-    ss.baud = c.serial.baud;
-    ss.reopen_max = ms_from_s(c.serial.reopen_max_s);
-    serial_ = std::make_unique<SerialLink>(
-        io_, ss,
-        SerialLink::Handlers{
-            [this](std::string_view l) { on_line(l); },
-            [this](bool open, const std::string& r) { on_serial_state(open, r); }});
-    auto send = [this](const std::string& line) { serial_->send(line); };
-    capture_ = std::make_unique<CaptureDriver>(
-        io_, checked_cycle_settings(c), health_settings(c),
-        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
-                             [this](std::uint64_t) { ++counters_.cycles_completed; },
-                             [this](std::uint64_t cycle, const std::string& reason) {
-                                 ++counters_.cycles_aborted;
-                                 record_error("cycle " + std::to_string(cycle) + ": " + reason);
-                             },
-                             [this] { on_resumed_sweep(); },
-                             [this](const HealthEvent& e) { on_health(e); },
-                             [this] { run_homing(); }});
-    capture_->set_rehome_on_recovery(c.health.rehome_on_recovery);
-    homing_ = std::make_unique<Homing>(io_, ms_from_s(c.homing.wait_s), send);
-    homing_->set_on_progress([this] { publish_status(); });
-    EncoderPoolSettings ps;
-    ps.root = c.storage.root;
-    ps.workers = worker_count(c.jxl.workers);
-    ps.queue_depth = c.storage.queue_depth;
-    ps.jxl = JxlSettings{c.jxl.distance, c.jxl.effort};
-    if (opt_.demo) ps.demo_file = opt_.demo_file;
-    if (opt_.display) display_ = std::make_unique<FrameDisplay>();
-    // Threads: on_started runs on an encoder worker; offer() only shrinks the frame.
-    std::function<void(const Frame&)> on_started;
-    if (display_) on_started = [d = display_.get()](const Frame& f) { d->offer(f); };
-    pool_ = std::make_unique<EncoderPool>(
-        ps, EncoderPool::Handlers{
-                [this](const SavedFrame& s) { boost::asio::post(io_, [this, s] { on_saved(s); }); },
-                [this](const std::string& cam, const std::string& err) {
-                    boost::asio::post(io_, [this, cam, err] { on_encode_failed(cam, err); });
-                },
-                on_started});
-    broker_ = std::make_unique<BrokerSession>(
-        io_, c,
-        BrokerSession::Hooks{[this](const std::string& leaf, const std::string& p, bool r) {
-                                 on_control(leaf, p, r);
-                             },
-                             [this](bool up, const std::string& reason) { on_broker(up, reason); },
-                             [this](const std::string& error) { record_error(error); }},
-        paho_link_factory(io_));
-    commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
-        [this](const OperatorCommand& cmd, const std::string& source) {
-            return execute(cmd, source);
-        },
-        [this](const std::string& ack) { broker_->publish_direct("CommandAck", ack, 1, false); }});
-    control_code_ = c.capture.control_code;
-    target_heading_ = c.capture.target_heading;
-    build_cameras();
-    console_ = std::make_unique<Console>(
-        io_, stdio_,
-        Console::Hooks{[this](const OperatorCommand& cmd) { return execute(cmd, "console"); },
-                       [this] { return status(); }, [this] { shutdown(); }});
-}
-
 Daemon::~Daemon() = default;
-
-void Daemon::build_cameras() {
-    const Config& c = opt_.config;
-    std::function<double()> heading = [this] { return telemetry_heading_.load(); };
-    if (sim_) heading = [sim = sim_.get()] { return sim->heading(); };
-    const auto scene = make_rendered_scene(c.sim);
-    for (const CameraConfig& cam : cameras_to_run(c, opt_.sim)) {
-        const CameraBackend backend =
-            cam.backend.value_or(opt_.sim ? CameraBackend::Sim : CameraBackend::Aravis);
-        cameras_.push_back(make_camera(cam, backend, scene, heading));
-        cameras_online_[cam.name] = false;
-    }
-}
 
 int Daemon::run() {
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
@@ -373,7 +219,7 @@ void Daemon::publish_status() {
 }
 
 void Daemon::arm_status_timer() {
-    status_timer_.expires_after(ms_from_s(opt_.config.mqtt.status_interval_s));
+    status_timer_.expires_after(ms_from_seconds(opt_.config.mqtt.status_interval_s));
     status_timer_.async_wait([this](const boost::system::error_code& ec) {
         if (ec) return;
         publish_status();

@@ -48,7 +48,8 @@ struct DaemonOptions {
 
 class Daemon {
   public:
-    /// Builds every component; throws ConfigError for what cannot start.
+    /// Builds every component from a configuration that passed app/startup_check;
+    /// throws ConfigError for what still cannot start (a folder that cannot be made).
     explicit Daemon(DaemonOptions options);
     ~Daemon();
     /// Runs until SIGINT/SIGTERM; returns the process exit code.
@@ -60,7 +61,14 @@ class Daemon {
     StatusReport status() const;
 
   private:
+    // Construction, one builder per part (app/daemon_build.cpp).
+    void create_storage_root();
+    void build_serial();
+    void build_capture();
+    void build_encoder_pool();
+    void build_broker();
     void build_cameras();
+    void build_console();
     void start();
     void begin_capture();
     void on_line(std::string_view line);

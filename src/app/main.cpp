@@ -1,7 +1,9 @@
-// firegimbal: the tower daemon. Exit codes: 0 after SIGINT/SIGTERM, 64 for a
-// bad flag (EX_USAGE), 78 for a bad configuration (EX_CONFIG), 70 for a bug.
+// firegimbal: the tower daemon. Exit codes (sysexits.h): 0 after SIGINT/SIGTERM,
+// EX_USAGE (64) for a bad flag, EX_CONFIG (78) for a bad configuration,
+// EX_SOFTWARE (70) for a bug.
 
 #include <spdlog/spdlog.h>
+#include <sysexits.h>
 
 #include <iostream>
 
@@ -10,20 +12,35 @@
 #include "app/daemon.hpp"
 #include "app/demo_asset.hpp"
 #include "app/logging.hpp"
+#include "app/startup_check.hpp"
 #include "core/config_parser.hpp"
-#include "core/sweep_plan_config.hpp"
 #include "fg/version.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
 
-constexpr int kExUsage = 64;
-constexpr int kExSoftware = 70;
-constexpr int kExConfig = 78;
-
-fg::Config load(const fg::CliOptions& cli) {
+fg::LoadedConfig load(const fg::CliOptions& cli) {
     if (cli.config_path.empty()) return fg::default_config(cli.overrides);
     return fg::load_config_file(cli.config_path, cli.overrides);
+}
+
+fg::DaemonOptions daemon_options(const fg::CliOptions& cli, fg::Config config) {
+    fg::DaemonOptions opt{std::move(config), cli.sim, cli.init, cli.demo, {}};
+    opt.display = cli.display;
+    if (cli.demo) {  // a missing bundled image fails start-up (docs/demo-and-display.md)
+        const fg::DemoAsset asset = fg::find_demo_asset();
+        opt.demo_file = asset.path.string();
+        opt.demo_width = asset.width;
+        opt.demo_height = asset.height;
+    }
+    return opt;
+}
+
+// Every problem on its own line, so one run of --check-config lists them all.
+int refuse(const std::vector<std::string>& problems) {
+    for (const auto& p : problems)
+        std::cerr << "firegimbal: configuration error: " << p << "\n";
+    return EX_CONFIG;
 }
 
 }  // namespace
@@ -34,7 +51,7 @@ int main(int argc, char** argv) {
         cli = fg::parse_cli(argc, argv);
     } catch (const fg::UsageError& e) {
         std::cerr << "firegimbal: " << e.what() << "\n";
-        return kExUsage;
+        return EX_USAGE;
     }
     if (cli.show_help) {
         std::cout << cli.help_text << "\nConfiguration keys (file or --set SECTION.KEY=VALUE):\n"
@@ -46,16 +63,11 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        fg::DaemonOptions opt{load(cli), cli.sim, cli.init, cli.demo, {}};
-        opt.display = cli.display;
-        if (cli.demo) {  // a missing bundled image fails start-up (docs/demo-and-display.md)
-            const fg::DemoAsset asset = fg::find_demo_asset();
-            opt.demo_file = asset.path.string();
-            opt.demo_width = asset.width;
-            opt.demo_height = asset.height;
-        }
-        // Rules that span several keys (a sweep stop beyond the cable limit, ...).
-        if (auto problem = fg::sweep_config_problem(opt.config)) throw fg::ConfigError(*problem);
+        fg::LoadedConfig loaded = load(cli);
+        // The one validation path: --check-config refuses exactly what start-up would.
+        const auto problems = fg::startup_problems(loaded, fg::RunContext{.sim = cli.sim});
+        if (!problems.empty()) return refuse(problems);
+        fg::DaemonOptions opt = daemon_options(cli, std::move(loaded.config));
         if (cli.check_config) {
             std::cout << "configuration OK\n";
             return 0;
@@ -66,9 +78,9 @@ int main(int argc, char** argv) {
         return daemon.run();
     } catch (const fg::ConfigError& e) {
         std::cerr << "firegimbal: configuration error: " << e.what() << "\n";
-        return kExConfig;
+        return EX_CONFIG;
     } catch (const std::exception& e) {
         std::cerr << "firegimbal: fatal: " << e.what() << "\n";
-        return kExSoftware;
+        return EX_SOFTWARE;
     }
 }

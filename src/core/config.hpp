@@ -1,6 +1,8 @@
 #pragma once
 // The whole configuration as one struct. Each field names its key, unit,
-// range and default; docs/configuration.md is the operator's copy of this.
+// range and default. The key table (core/config_keys.cpp) is what the parser
+// enforces; tests/unit/config_docs_test.cpp holds these comments and
+// docs/configuration.md to it.
 // Precedence: defaults < config file < --set SECTION.KEY=VALUE.
 
 #include <cstdint>
@@ -33,7 +35,7 @@ struct CameraConfig {
     std::string sensor_format = {};
     std::uint32_t offset_x = 0;                  ///< offset_x, px [0, 8192], 0: region's left edge
     std::uint32_t offset_y = 0;                  ///< offset_y, px [0, 8192], 0: region's top edge
-    double exposure_us = 10000.0;                ///< exposure_us, us [1, 1e7], 10000
+    double exposure_us = 10000.0;                ///< exposure_us, us [1, 10000000], 10000
     CameraAuto exposure_auto = CameraAuto::Off;  ///< exposure_auto = off|once|continuous, off
     double gain = 0.0;                           ///< gain, camera units [0, 1000], 0
     CameraAuto gain_auto = CameraAuto::Off;      ///< gain_auto = off|once|continuous, off
@@ -52,7 +54,7 @@ struct Config {
 
     struct Serial {
         std::string device = "/dev/ttyACM0";  ///< [serial] device: path
-        std::uint32_t baud = 115200;          ///< [serial] baud: 9600..921600 (standard rates)
+        std::uint32_t baud = 115200;          ///< [serial] baud: a standard rate, 1200 to 921600
         double reopen_max_s = 10.0;           ///< [serial] reopen_max_s: backoff cap, s [0.1, 600]
     } serial;
 
@@ -92,13 +94,14 @@ struct Config {
     struct Health {
         double telemetry_stale_s = 2.0;  ///< [health] telemetry_stale_s: s [0.1, 3600], 2
         long long xerr_max =
-            500;  ///< [health] xerr_max: |Xerr| fault threshold, counts [0, 1e9], 500
+            500;  ///< [health] xerr_max: |Xerr| fault threshold, counts [0, 1000000000], 500
         int clear_samples =
             5;  ///< [health] clear_samples: good lines to clear a fault [1, 1000], 5
         bool rehome_on_recovery = false;  ///< [health] rehome_on_recovery: true|false, false
         double temp_max_c = 60.0;         ///< [health] temp_max_c: warning above, C [-50, 150], 60
         double humid_max_pct = 90.0;      ///< [health] humid_max_pct: warning above, % [0, 100], 90
-        long long fan_max_pwm = 255;  ///< [health] fan_max_pwm: warning at or above [0, 1e6], 255
+        long long fan_max_pwm =
+            255;  ///< [health] fan_max_pwm: warning at or above [0, 1000000], 255
     } health;
 
     struct Capture {
@@ -130,7 +133,7 @@ struct Config {
         double reconnect_max_s = 30.0;    ///< [mqtt] reconnect_max_s: [1, 3600], 30
         double status_interval_s = 30.0;  ///< [mqtt] status_interval_s: [1, 86400], 30
         int outbox_max = 10000;  ///< [mqtt] outbox_max: CamEvents held while offline [1, 1000000]
-        /// [mqtt] outbox_max_bytes: bytes of CamEvent JSON held, [1024, 1e9], 16 MiB
+        /// [mqtt] outbox_max_bytes: bytes of CamEvent JSON held, [1024, 1000000000], 16 MiB
         long long outbox_max_bytes = 16LL * 1024 * 1024;
         std::string outbox_dir;  ///< [mqtt] outbox_dir: path; empty = "<storage root>/.outbox"
         int version = 4;         ///< [mqtt] version: "3.1.1" (4) or "5" (5), 3.1.1

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/config_check.hpp"
 #include "core/config_keys.hpp"
 #include "core/config_values.hpp"
 
@@ -71,11 +72,7 @@ void ensure_section(Config& c, std::string_view section) {
     if (!section.starts_with(kCameraPrefix)) return;
     auto name = section.substr(kCameraPrefix.size());
     if (find_camera(c, name)) return;
-    CameraConfig cam;
-    cam.name = std::string(name);
-    // The colour camera is the one tower crews call RGB; every other one is monochrome.
-    cam.pixel_format = name == "RGB" ? PixelFormat::RGB8 : PixelFormat::Mono8;
-    c.cameras.push_back(std::move(cam));
+    c.cameras.push_back(default_camera(std::string(name)));
 }
 
 std::optional<std::string> apply_value(Config& c, std::string_view section, std::string_view key,
@@ -89,33 +86,6 @@ std::optional<std::string> apply_value(Config& c, std::string_view section, std:
     const GlobalKey* spec = find_global_key(section, key);
     if (!spec) return unknown_key(section, key);
     return spec->set(c, value);
-}
-
-std::optional<Issue> find_issue(const Config& c) {
-    if (!is_name(c.tower.name, kMaxTowerName))
-        return Issue{"tower", "name", "[tower] name must match [A-Za-z0-9_-]{1,32}"};
-    if (c.cameras.size() > kMaxCameras)
-        return Issue{"camera." + c.cameras.back().name, "",
-                     "at most 4 [camera.NAME] sections are allowed"};
-    for (std::size_t i = 0; i < c.cameras.size(); ++i) {
-        const auto& cam = c.cameras[i];
-        std::string section = "camera." + cam.name;
-        if (!is_name(cam.name, kMaxCameraName))
-            return Issue{section, "",
-                         "camera name '" + cam.name + "' must match [A-Za-z0-9_-]{1,16}"};
-        for (std::size_t j = 0; j < i; ++j)
-            if (c.cameras[j].name == cam.name)
-                return Issue{section, "", "[" + section + "] appears twice"};
-        if (cam.backend == CameraBackend::Aravis && cam.device_id.empty())
-            return Issue{section, "backend",
-                         "[" + section +
-                             "] backend = aravis requires device_id (the Aravis device id or the "
-                             "camera's address)"};
-    }
-    if (c.capture.control_code == 1 && !c.capture.target_heading)
-        return Issue{"capture", "control_code",
-                     "[capture] control_code = 1 (directed) requires target_heading in [0, 360)"};
-    return std::nullopt;
 }
 
 }  // namespace fg::config

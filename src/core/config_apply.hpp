@@ -23,12 +23,4 @@ void ensure_section(Config& c, std::string_view section);
 std::optional<std::string> apply_value(Config& c, std::string_view section, std::string_view key,
                                        std::string_view value);
 
-/// Cross-field problems of a whole Config (see validate()).
-struct Issue {
-    std::string section;  ///< "camera.RGB"
-    std::string key;      ///< "backend"; empty when the section as a whole is wrong
-    std::string message;  ///< "[camera.RGB] backend = aravis requires device_id ..."
-};
-std::optional<Issue> find_issue(const Config& c);
-
 }  // namespace fg::config

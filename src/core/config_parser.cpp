@@ -2,12 +2,12 @@
 
 #include <ini.h>
 
-#include <cctype>
 #include <cstring>
 #include <map>
 #include <optional>
 
 #include "core/config_apply.hpp"
+#include "core/text.hpp"
 
 namespace fg {
 
@@ -17,25 +17,16 @@ using config::apply_value;
 using config::ensure_section;
 using config::section_problem;
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
-        s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
-        s.remove_suffix(1);
-    return s;
-}
-
 // Cuts an inline "#" comment (inih itself only knows inline ";"); like inih's
 // rule for ';', the '#' must follow whitespace so "a#b" stays a value.
 std::string_view cut_hash_comment(std::string_view s) {
     for (std::size_t i = 1; i < s.size(); ++i)
-        if (s[i] == '#' && std::isspace(static_cast<unsigned char>(s[i - 1])))
-            return s.substr(0, i);
+        if (s[i] == '#' && is_ascii_space(s[i - 1])) return s.substr(0, i);
     return s;
 }
 
 // Where each section and key came from, so cross-field errors can name a line.
-using Provenance = std::map<std::string, std::string>;
+using Provenance = ConfigOrigins;
 
 std::string key_id(std::string_view section, std::string_view key) {
     return std::string(section) + "." + std::string(key);
@@ -183,25 +174,30 @@ void apply_override(Config& c, const std::string& text, Provenance& prov) {
 
 }  // namespace
 
+LoadedConfig load_config(std::string_view text, std::string_view source,
+                         const std::vector<std::string>& overrides) {
+    LoadedConfig out;
+    out.source = std::string(source);
+    out.config = IniRun(text, source).run(out.origins);
+    for (const auto& o : overrides)
+        apply_override(out.config, o, out.origins);
+    out.config.mqtt.client_id = effective_client_id(out.config);
+    return out;
+}
+
 Config parse_config(std::string_view text, std::string_view source,
                     const std::vector<std::string>& overrides) {
-    Provenance prov;
-    Config c = IniRun(text, source).run(prov);
-    for (const auto& o : overrides)
-        apply_override(c, o, prov);
-    if (auto issue = config::find_issue(c)) {
-        auto it = prov.find(key_id(issue->section, issue->key));
-        if (it == prov.end()) it = prov.find(issue->section);
-        throw ConfigError((it != prov.end() ? it->second : std::string(source)) + ": " +
-                          issue->message);
-    }
-    validate(c);
-    return c;
+    LoadedConfig loaded = load_config(text, source, overrides);
+    const auto problems = config_problems(loaded.config, RunContext{.sim = true});
+    if (!problems.empty())
+        throw ConfigError(locate(problems.front(), loaded.origins, loaded.source));
+    return std::move(loaded.config);
 }
 
 void validate(Config& c) {
-    if (auto issue = config::find_issue(c)) throw ConfigError(issue->message);
-    if (c.mqtt.client_id.empty()) c.mqtt.client_id = "firegimbal-" + c.tower.name;
+    const auto problems = config_problems(c, RunContext{.sim = true});
+    if (!problems.empty()) throw ConfigError(problems.front().message);
+    c.mqtt.client_id = effective_client_id(c);
 }
 
 }  // namespace fg

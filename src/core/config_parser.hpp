@@ -16,18 +16,31 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/config_check.hpp"
 
 namespace fg {
 
+/// A parsed configuration before its cross-key check, with where each key came from.
+struct LoadedConfig {
+    Config config;
+    ConfigOrigins origins;  ///< key or section -> "config.ini:12" / "--set ..."
+    std::string source;     ///< the file's name, for problems no line caused
+};
+
 /// text: the INI file's contents; source: its name for messages ("config.ini");
 /// overrides: "SECTION.KEY=VALUE", split at the last '.' before '=' so
-/// "camera.RGB.backend=sim" is section camera.RGB, key backend. Calls validate().
+/// "camera.RGB.backend=sim" is section camera.RGB, key backend. Throws the first
+/// syntax or range problem; cross-key rules are left to config_problems().
+LoadedConfig load_config(std::string_view text, std::string_view source,
+                         const std::vector<std::string>& overrides);
+
+/// load_config() then the cross-key check of core/config_check (for a --sim run,
+/// so a file without cameras passes): throws the first problem, located.
 Config parse_config(std::string_view text, std::string_view source,
                     const std::vector<std::string>& overrides);
 
-/// Cross-field checks (backend = aravis needs device_id, control_code = 1 needs
-/// target_heading, camera names unique, at most four) and defaults that depend
-/// on other keys (client_id = "firegimbal-<tower name>" when empty).
+/// The cross-key check of a Config built in code (throws the first problem), and
+/// the defaults that depend on other keys (client_id = "firegimbal-<tower name>").
 void validate(Config& c);
 
 /// Every key with its default, unit, allowed values and meaning (for --help).

@@ -1,10 +1,6 @@
 #pragma once
-// From the configuration to the sweep plan and travel settings, and the checks that
-// span keys ([sweep] plan = headings needs stops; on a limited mount every stop must be
-// reachable). Pure.
-
-#include <optional>
-#include <string>
+// From the configuration to the sweep plan, travel and health settings. Pure; the
+// checks that span these keys are in core/config_check.
 
 #include "core/config.hpp"
 #include "core/motor_health.hpp"
@@ -18,8 +14,5 @@ SweepPlanSettings sweep_plan_settings(const Config& c);
 TravelSettings travel_settings(const Config& c);
 /// [health] and [motion] stationary_is_moving.
 HealthSettings health_settings(const Config& c);
-
-/// The first cross-key problem, naming the keys and what is allowed; nullopt when fine.
-std::optional<std::string> sweep_config_problem(const Config& c);
 
 }  // namespace fg

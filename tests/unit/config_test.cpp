@@ -421,7 +421,7 @@ TEST(Config, ValidateChecksAProgrammaticConfig) {
     Config c;
     c.cameras.push_back(CameraConfig{"RGB", CameraBackend::Aravis, "", PixelFormat::RGB8});
     EXPECT_THROW(validate(c), ConfigError);
-    c.cameras[0].device_id = "Fake_1";
+    c.cameras[0].device_id = "192.168.1.20";
     c.cameras.push_back(c.cameras[0]);
     EXPECT_THROW(validate(c), ConfigError);  // the same camera twice
     c.cameras.pop_back();

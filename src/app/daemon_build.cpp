@@ -1,0 +1,128 @@
+// Daemon construction: one builder per part, in the order the parts depend on
+// each other. The configuration was checked before (app/startup_check), so a
+// builder only turns it into settings (app/component_settings) and wires the
+// part's callbacks; every callback here runs on the control thread unless it
+// says otherwise.
+
+#include <boost/asio/post.hpp>
+#include <csignal>
+#include <filesystem>
+
+#include "app/component_settings.hpp"
+#include "app/daemon.hpp"
+#include "app/rendered_scene.hpp"
+#include "core/config_check.hpp"
+#include "core/sweep_plan_config.hpp"
+#include "io/camera/camera_factory.hpp"
+
+namespace fg {
+
+Daemon::Daemon(DaemonOptions options)
+    : opt_(std::move(options)),
+      signals_(io_, SIGINT, SIGTERM),
+      status_timer_(io_),
+      started_(Clock::now()),
+      log_limiter_(std::chrono::minutes(1), 256) {
+    create_storage_root();
+    if (opt_.sim) sim_ = std::make_unique<SimTower>(opt_.config);
+    build_serial();
+    build_capture();
+    build_encoder_pool();
+    build_broker();
+    control_code_ = opt_.config.capture.control_code;
+    target_heading_ = opt_.config.capture.target_heading;
+    build_cameras();
+    build_console();
+}
+
+// startup_check found the root creatable; creating it can still fail (a full
+// disk, a race), and that is a configuration error too.
+void Daemon::create_storage_root() {
+    const std::string& root = opt_.config.storage.root;
+    std::error_code ec;
+    std::filesystem::create_directories(root, ec);
+    if (ec)
+        throw ConfigError("[storage] root = '" + root + "': cannot create (" + ec.message() + ")");
+}
+
+void Daemon::build_serial() {
+    serial_device_ = sim_ ? sim_->device_path() : opt_.config.serial.device;
+    serial_ = std::make_unique<SerialLink>(
+        io_, serial_settings(opt_.config, serial_device_),
+        SerialLink::Handlers{
+            [this](std::string_view l) { on_line(l); },
+            [this](bool open, const std::string& r) { on_serial_state(open, r); }});
+}
+
+void Daemon::build_capture() {
+    const Config& c = opt_.config;
+    auto send = [this](const std::string& line) { serial_->send(line); };
+    capture_ = std::make_unique<CaptureDriver>(
+        io_, cycle_settings(c), health_settings(c),
+        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
+                             [this](std::uint64_t) { ++counters_.cycles_completed; },
+                             [this](std::uint64_t cycle, const std::string& reason) {
+                                 ++counters_.cycles_aborted;
+                                 record_error("cycle " + std::to_string(cycle) + ": " + reason);
+                             },
+                             [this] { on_resumed_sweep(); },
+                             [this](const HealthEvent& e) { on_health(e); },
+                             [this] { run_homing(); }});
+    capture_->set_rehome_on_recovery(c.health.rehome_on_recovery);
+    homing_ = std::make_unique<Homing>(io_, ms_from_seconds(c.homing.wait_s), send);
+    homing_->set_on_progress([this] { publish_status(); });
+}
+
+void Daemon::build_encoder_pool() {
+    if (opt_.display) display_ = std::make_unique<FrameDisplay>();
+    // Threads: on_started runs on an encoder worker; offer() only shrinks the frame.
+    std::function<void(const Frame&)> on_started;
+    if (display_) on_started = [d = display_.get()](const Frame& f) { d->offer(f); };
+    // Threads: on_saved and on_failed run on an encoder worker and only post.
+    pool_ = std::make_unique<EncoderPool>(
+        encoder_pool_settings(opt_.config, opt_.demo ? opt_.demo_file : std::string()),
+        EncoderPool::Handlers{
+            [this](const SavedFrame& s) { boost::asio::post(io_, [this, s] { on_saved(s); }); },
+            [this](const std::string& cam, const std::string& err) {
+                boost::asio::post(io_, [this, cam, err] { on_encode_failed(cam, err); });
+            },
+            on_started});
+}
+
+void Daemon::build_broker() {
+    broker_ = std::make_unique<BrokerSession>(
+        io_, opt_.config,
+        BrokerSession::Hooks{[this](const std::string& leaf, const std::string& p, bool r) {
+                                 on_control(leaf, p, r);
+                             },
+                             [this](bool up, const std::string& reason) { on_broker(up, reason); },
+                             [this](const std::string& error) { record_error(error); }},
+        paho_link_factory(io_));
+    commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
+        [this](const OperatorCommand& cmd, const std::string& source) {
+            return execute(cmd, source);
+        },
+        [this](const std::string& ack) { broker_->publish_direct("CommandAck", ack, 1, false); }});
+}
+
+void Daemon::build_cameras() {
+    const Config& c = opt_.config;
+    // Threads: the heading source is called on camera threads; both read atomics.
+    std::function<double()> heading = [this] { return telemetry_heading_.load(); };
+    if (sim_) heading = [sim = sim_.get()] { return sim->heading(); };
+    const auto scene = make_rendered_scene(c.sim);
+    for (const CameraConfig& cam : cameras_to_run(c, opt_.sim)) {
+        const CameraBackend backend = effective_backend(cam, RunContext{.sim = opt_.sim});
+        cameras_.push_back(make_camera(cam, backend, scene, heading));
+        cameras_online_[cam.name] = false;
+    }
+}
+
+void Daemon::build_console() {
+    console_ = std::make_unique<Console>(
+        io_, stdio_,
+        Console::Hooks{[this](const OperatorCommand& cmd) { return execute(cmd, "console"); },
+                       [this] { return status(); }, [this] { shutdown(); }});
+}
+
+}  // namespace fg
