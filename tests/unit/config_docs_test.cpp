@@ -93,6 +93,11 @@ TEST(ConfigDocs, HelpTextShowsEveryKeysAllowedValuesAndDefault) {
             << k.key;
         EXPECT_NE(help.find(k.allowed), std::string::npos) << k.key;
     }
+    for (const auto& k : config::camera_keys()) {
+        EXPECT_NE(help.find("  " + k.key + " = " + k.default_text + "\n"), std::string::npos)
+            << "camera.NAME." << k.key;
+        EXPECT_NE(help.find(k.allowed), std::string::npos) << "camera.NAME." << k.key;
+    }
 }
 
 // The allowed text of the key a config.hpp comment names: "[section] key" in
