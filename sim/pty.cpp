@@ -26,18 +26,6 @@ void make_raw(int fd, const std::string& path) {
 
 }  // namespace
 
-UniqueFd::~UniqueFd() {
-    if (fd_ >= 0) ::close(fd_);
-}
-
-UniqueFd& UniqueFd::operator=(UniqueFd&& other) noexcept {
-    if (this != &other) {
-        if (fd_ >= 0) ::close(fd_);
-        fd_ = other.release();
-    }
-    return *this;
-}
-
 Pty::Pty(std::string link_path) : link_path_(std::move(link_path)) {
     master_ = UniqueFd(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
     if (master_.get() < 0) throw_errno("posix_openpt");

@@ -2,10 +2,12 @@
 // Files that are either complete or absent (DESIGN.md 2.4): a ground station that globs
 // <root>/<CAMERA>/*.jxl, or reads a file named in a CamEvent, never sees a partial image.
 //
-// write_file_atomically: mkdir -p the folder, write ".<name>.XXXXXX.tmp" in the SAME folder
-// (same filesystem, and hidden from *.jxl globs), fsync it, rename it to the final name without
-// replacing anything (renameat2 RENAME_NOREPLACE, or link+unlink where unsupported), then fsync
-// the folder so the new entry survives a power cut. On any error the temp file is removed.
+// write_file_atomically: mkdir -p the folder (fsyncing the parent of each folder it made),
+// write ".<name>.XXXXXX.tmp" in the SAME folder (same filesystem, and hidden from *.jxl globs),
+// fsync it, rename it to the final name without replacing anything (renameat2
+// RENAME_NOREPLACE, or link+unlink where unsupported), then fsync the folder so the new entry
+// survives a power cut (io/posix_file.hpp). On any error before the rename the temp file is
+// removed; a folder fsync that fails after it is a written file plus a warning.
 //
 // Threads: free functions with no shared state; safe to call from any thread.
 
@@ -15,32 +17,23 @@
 #include <span>
 #include <string>
 
+#include "io/posix_file.hpp"  // WriteStatus, WriteOutcome, FileOps
+
 namespace fg {
-
-enum class WriteStatus {
-    Ok,
-    Exists,  ///< the final file already exists and was left untouched: pick another name
-    Failed,  ///< I/O error (disk full, permissions, ...): see error
-};
-
-struct WriteOutcome {
-    WriteStatus status = WriteStatus::Ok;
-    /// Empty on Ok; otherwise names the path, the step and the errno text, e.g.
-    /// "write /data/RGB/.1765572000123.jxl.a1B2c3.tmp: No space left on device".
-    std::string error;
-    bool ok() const { return status == WriteStatus::Ok; }
-};
 
 /// Never throws for I/O errors; never overwrites an existing `final_path`.
 WriteOutcome write_file_atomically(const std::filesystem::path& final_path,
-                                   std::span<const std::uint8_t> bytes);
+                                   std::span<const std::uint8_t> bytes,
+                                   const FileOps& ops = FileOps::system());
 
-/// Whether `name` is one of our temp files (".*.tmp").
+/// Whether `name` is one of the image writer's temp files: ".<digits>.jxl.XXXXXX.tmp".
 bool is_temp_file_name(const std::string& name);
 
-/// Removes the ".*.tmp" files a crash left in `root` and in its direct subfolders (the
-/// <root>/<CAMERA>/ layout). Call at start-up, before any writer runs. Returns how many were
-/// removed; a missing root removes nothing. Errors on single entries are skipped.
+/// Removes the image temp files a crash left in the camera folders (the direct, non-hidden
+/// subfolders of `root`: the <root>/<CAMERA>/ layout). Nothing else is touched: not the
+/// root itself, not hidden folders (the outbox), not deeper folders, not other ".tmp" files.
+/// Call at start-up, before any writer runs. Returns how many were removed; a missing root
+/// removes nothing. Errors on single entries are skipped.
 std::size_t remove_stale_temp_files(const std::filesystem::path& root);
 
 }  // namespace fg

@@ -135,9 +135,9 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
         if (!out.ok()) return fail(frame.camera, out.error);
 
         const DisplayedSize size = displayed_size(frame);
-        SavedFrame saved_frame{frame.camera,    unix_ms,    frame.tag.heading_deg,
-                               frame.tag.cycle, relative,   bytes.size(),
-                               size.width,      size.height};
+        SavedFrame saved_frame{frame.camera,    unix_ms,     frame.tag.heading_deg,
+                               frame.tag.cycle, relative,    bytes.size(),
+                               size.width,      size.height, out.warning};
         ++saved;
         if (handlers.on_saved) handlers.on_saved(saved_frame);
         return;

@@ -34,6 +34,8 @@ struct SavedFrame {
     std::uint64_t bytes = 0;
     std::uint32_t width = 0;  ///< as displayed, after the stored rotation
     std::uint32_t height = 0;
+    /// Saved, but a folder fsync failed: the entry may not survive a power cut. Empty: none.
+    std::string warning;
 };
 
 struct EncoderPoolSettings {

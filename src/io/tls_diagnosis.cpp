@@ -7,9 +7,10 @@
 #include <openssl/x509v3.h>
 #include <sys/socket.h>
 #include <sys/time.h>
-#include <unistd.h>
 
 #include <memory>
+
+#include "io/unique_fd.hpp"
 
 namespace fg {
 
@@ -27,20 +28,6 @@ struct X509Free {
 struct AddrFree {
     void operator()(addrinfo* a) const { freeaddrinfo(a); }
 };
-class Fd {
-  public:
-    explicit Fd(int fd) : fd_(fd) {}
-    ~Fd() {
-        if (fd_ >= 0) ::close(fd_);
-    }
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    int get() const { return fd_; }
-
-  private:
-    int fd_;
-};
-
 std::string openssl_error() {
     const unsigned long e = ERR_get_error();
     ERR_clear_error();
@@ -51,26 +38,25 @@ std::string openssl_error() {
 }
 
 // A blocking TCP connection with send/receive timeouts (they bound connect too).
-int connect_tcp(const std::string& host, int port, std::chrono::milliseconds timeout,
-                std::string& error) {
+UniqueFd connect_tcp(const std::string& host, int port, std::chrono::milliseconds timeout,
+                     std::string& error) {
     addrinfo hints{};
     hints.ai_socktype = SOCK_STREAM;
     addrinfo* raw = nullptr;
     if (getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &raw) != 0) {
         error = "cannot resolve host '" + host + "'";
-        return -1;
+        return UniqueFd();
     }
     std::unique_ptr<addrinfo, AddrFree> res(raw);
-    const int fd = ::socket(res->ai_family, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (fd < 0) return -1;
+    UniqueFd fd(::socket(res->ai_family, SOCK_STREAM | SOCK_CLOEXEC, 0));
+    if (!fd.valid()) return fd;
     timeval tv{static_cast<time_t>(timeout.count() / 1000),
                static_cast<suseconds_t>((timeout.count() % 1000) * 1000)};
-    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-    ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
-    if (::connect(fd, res->ai_addr, res->ai_addrlen) != 0) {
-        ::close(fd);
+    ::setsockopt(fd.get(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    ::setsockopt(fd.get(), SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
+    if (::connect(fd.get(), res->ai_addr, res->ai_addrlen) != 0) {
         error = "cannot reach " + host + ":" + std::to_string(port);
-        return -1;
+        return UniqueFd();
     }
     return fd;
 }
@@ -122,8 +108,8 @@ std::string diagnose_tls(const TlsCheck& c, std::chrono::milliseconds timeout) {
     if (!ctx) return "OpenSSL: " + openssl_error();
     if (auto err = load_files(ctx.get(), c); !err.empty()) return err;
     std::string error;
-    Fd fd(connect_tcp(c.host, c.port, timeout, error));
-    if (fd.get() < 0) return error;
+    const UniqueFd fd = connect_tcp(c.host, c.port, timeout, error);
+    if (!fd.valid()) return error;
     std::unique_ptr<SSL, SslFree> ssl(SSL_new(ctx.get()));
     SSL_set_fd(ssl.get(), fd.get());
     SSL_set_tlsext_host_name(ssl.get(), c.host.c_str());

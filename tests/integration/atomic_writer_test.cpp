@@ -1,5 +1,6 @@
 // write_file_atomically on a real filesystem: complete file after rename, no temp left, no
-// overwrite, errno text on failures (ENOTDIR, EFBIG, ENOSPC on a tiny tmpfs), stale temp cleanup.
+// overwrite, errno text on failures (ENOTDIR, EFBIG, ENOSPC on a tiny tmpfs), stale temp cleanup
+// limited to the writer's own temp pattern in camera folders.
 
 #include "io/atomic_writer.hpp"
 
@@ -161,33 +162,43 @@ TEST_F(AtomicWriterTest, DiskFullIsReportedAsNoSpaceLeftAndCleansUp) {
         << "1: not Failed, 2: no ENOSPC text, 3: temp left, 4: final file exists";
 }
 
-TEST_F(AtomicWriterTest, RemovesStaleTempFilesOnly) {
-    test::write_file(root() / ".1.jxl.Ab12Cd.tmp", "stale");
+TEST_F(AtomicWriterTest, RemovesOnlyTheImageWritersTempFilesInCameraFolders) {
     fs::create_directories(root() / "RGB");
     test::write_file(root() / "RGB" / ".1765572000123.jxl.XyZ123.tmp", "stale");
     test::write_file(root() / "RGB" / "1765572000123.jxl", "keep");
     test::write_file(root() / "RGB" / "notes.tmp", "keep: not hidden");
     test::write_file(root() / "RGB" / ".hidden", "keep: not .tmp");
+    test::write_file(root() / "RGB" / ".editor-swap.tmp", "keep: not the writer's pattern");
     fs::create_directories(root() / "RGB" / "deeper");
-    test::write_file(root() / "RGB" / "deeper" / ".x.tmp", "keep: not our layout");
+    test::write_file(root() / "RGB" / "deeper" / ".2.jxl.Ab12Cd.tmp", "keep: not our layout");
+    test::write_file(root() / ".1.jxl.Ab12Cd.tmp", "keep: the root is no camera folder");
+    fs::create_directories(root() / ".outbox");
+    test::write_file(root() / ".outbox" / ".3.jxl.Ab12Cd.tmp", "keep: hidden folder");
 
-    EXPECT_EQ(remove_stale_temp_files(root()), 2u);
-    EXPECT_FALSE(fs::exists(root() / ".1.jxl.Ab12Cd.tmp"));
+    EXPECT_EQ(remove_stale_temp_files(root()), 1u);
     EXPECT_EQ(names_in(root() / "RGB"),
-              (std::vector<std::string>{".hidden", "1765572000123.jxl", "deeper", "notes.tmp"}));
-    EXPECT_TRUE(fs::exists(root() / "RGB" / "deeper" / ".x.tmp"));
+              (std::vector<std::string>{".editor-swap.tmp", ".hidden", "1765572000123.jxl",
+                                        "deeper", "notes.tmp"}));
+    EXPECT_TRUE(fs::exists(root() / "RGB" / "deeper" / ".2.jxl.Ab12Cd.tmp"));
+    EXPECT_TRUE(fs::exists(root() / ".1.jxl.Ab12Cd.tmp"));
+    EXPECT_TRUE(fs::exists(root() / ".outbox" / ".3.jxl.Ab12Cd.tmp"));
 }
 
 TEST_F(AtomicWriterTest, StaleCleanupOfAMissingFolderRemovesNothing) {
     EXPECT_EQ(remove_stale_temp_files(root() / "does-not-exist"), 0u);
 }
 
-TEST(TempFileName, MatchesHiddenDotTmpOnly) {
+TEST(TempFileName, MatchesOnlyTheImageWritersPattern) {
     EXPECT_TRUE(is_temp_file_name(".1.jxl.abcdef.tmp"));
+    EXPECT_TRUE(is_temp_file_name(".1765572000123.jxl.A1b2C3.tmp"));
     EXPECT_FALSE(is_temp_file_name("1.jxl"));
     EXPECT_FALSE(is_temp_file_name("a.tmp"));
     EXPECT_FALSE(is_temp_file_name(".tmp"));
     EXPECT_FALSE(is_temp_file_name(".jxl"));
+    EXPECT_FALSE(is_temp_file_name(".x.jxl.abcdef.tmp"));
+    EXPECT_FALSE(is_temp_file_name(".1.jxl.abcde.tmp"));
+    EXPECT_FALSE(is_temp_file_name(".1.png.abcdef.tmp"));
+    EXPECT_FALSE(is_temp_file_name(".editor-swap.tmp"));
 }
 
 }  // namespace

@@ -3,13 +3,13 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <mutex>
 #include <utility>
 
 #include "io/camera/aravis_debayer.hpp"
+#include "io/unique_fd.hpp"
 
 namespace fg {
 
@@ -29,17 +29,16 @@ std::string local_address_for(const std::string& device) {
     to.sin_family = AF_INET;
     to.sin_port = htons(kGvcpPort);
     inet_pton(AF_INET, device.c_str(), &to.sin_addr);
-    const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    if (fd < 0) return "0.0.0.0";
+    const UniqueFd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
+    if (!fd.valid()) return "0.0.0.0";
     sockaddr_in local{};
     socklen_t len = sizeof local;
     std::string result = "0.0.0.0";
-    if (::connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0 &&
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&local), &len) == 0) {
+    if (::connect(fd.get(), reinterpret_cast<sockaddr*>(&to), sizeof to) == 0 &&
+        ::getsockname(fd.get(), reinterpret_cast<sockaddr*>(&local), &len) == 0) {
         char text[INET_ADDRSTRLEN] = {};
         if (inet_ntop(AF_INET, &local.sin_addr, text, sizeof text) != nullptr) result = text;
     }
-    ::close(fd);
     return result;
 }
 
