@@ -6,6 +6,8 @@ find_package(spdlog REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 # libjxl: the encoder (io) and, in the fuzz build, the decoder fast_lossless_fuzz checks against.
 pkg_check_modules(JXL REQUIRED IMPORTED_TARGET libjxl libjxl_threads)
+# Header-only Boost for core (boost/crc.hpp in the outbox journal codec), fuzz build too.
+find_package(Boost 1.74 REQUIRED)
 
 if(NOT FG_FUZZ_ONLY)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/posix_file.hpp"
+
 namespace fg {
 
 namespace {
@@ -25,6 +27,8 @@ void check_password_file(const std::string& path) {
     if (path.empty()) return;
     std::ifstream in(path);
     if (!in) throw ConfigError("[mqtt] password_file = '" + path + "': cannot be read");
+    if (auto warning = readable_by_others_warning(path); !warning.empty())
+        spdlog::warn("[mqtt] password_file: {}", warning);
 }
 
 std::chrono::milliseconds ms(double s) {
@@ -114,9 +118,11 @@ void BrokerSession::restore_from_journal() {
         spdlog::info("mqtt: {} undelivered CamEvent(s) recovered from {}", outbox_.size(),
                      store_->path().string());
     }
-    if (r.torn_bytes > 0) {
-        spdlog::warn("mqtt: ignored a torn last record ({} bytes) in {}", r.torn_bytes,
-                     store_->path().string());
+    if (r.damaged_stretches > 0) {
+        spdlog::warn(
+            "mqtt: skipped {} damaged stretch(es) of the outbox journal {} ({} bytes, {} of them "
+            "a torn last record); every valid record around them was kept",
+            r.damaged_stretches, store_->path().string(), r.damaged_bytes, r.torn_bytes);
     }
 }
 
@@ -131,7 +137,8 @@ void BrokerSession::publish_event(CamEvent event) {
     std::string payload = to_json(event);
     const std::uint64_t seq = outbox_.push(topic, payload);
     // Durable before it is published: a crash from here on cannot lose it.
-    journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}));
+    journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}, event.camera,
+                                  event.timestamp));
     forget_evicted();
     pump();
 }

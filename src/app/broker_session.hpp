@@ -65,6 +65,8 @@ class BrokerSession {
     std::uint64_t events_published() const { return events_published_; }
     std::uint64_t events_dropped() const { return outbox_.dropped(); }
     BrokerState broker_state() const { return state_; }
+    /// The outbox journal (start-up reconcile reads and extends its per-camera watermarks).
+    OutboxStore& journal() { return *store_; }
 
   private:
     void restore_from_journal();

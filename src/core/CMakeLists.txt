@@ -5,3 +5,5 @@ add_library(fg_core STATIC ${FG_CORE_SOURCES})
 target_include_directories(fg_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # No logger in core (it is pure); inih is an implementation detail of config_parser.cpp.
 target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::INIH)
+# boost/crc.hpp (core/outbox_journal_codec.cpp): header-only.
+target_link_libraries(fg_core PRIVATE Boost::headers)

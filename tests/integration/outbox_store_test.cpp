@@ -1,6 +1,9 @@
 // OutboxStore against the real file system: what is appended survives a
 // reopen (a restart), removals stick, a torn last record is ignored and the
-// file rewritten clean, compaction keeps exactly the live messages.
+// file rewritten clean, compaction keeps exactly the live messages. Failing
+// writes: a real full disk (a tiny tmpfs in a private mount namespace) and
+// injected write errors (FileOps) cut the failed record off again, and a
+// failed compaction leaves no temp file and backs off.
 
 #include "io/outbox_store.hpp"
 
@@ -68,7 +71,7 @@ TEST(OutboxStore, ATornLastRecordIsIgnoredAndTheRestKept) {
     }
     const fs::path file = dir.path() / "outbox.journal";
     // A crash in the middle of writing record 3: header and half the payload.
-    const std::string rec = outbox_journal_record({3, "t", "third-and-long"});
+    const std::string rec = journal_message_record({3, "t", "third-and-long"});
     {
         std::ofstream out(file, std::ios::app | std::ios::binary);
         out << rec.substr(0, rec.size() - 6);
@@ -77,24 +80,12 @@ TEST(OutboxStore, ATornLastRecordIsIgnoredAndTheRestKept) {
         OutboxStore store(dir.path());
         EXPECT_EQ(seqs(store.recovered().messages), (std::vector<std::uint64_t>{1, 2}));
         EXPECT_EQ(store.recovered().torn_bytes, rec.size() - 6);
+        EXPECT_EQ(store.recovered().damaged_stretches, 1u);
         ASSERT_EQ(store.append({3, "t", "third"}), "");  // appends after the clean part
     }
     OutboxStore store(dir.path());
     EXPECT_EQ(seqs(store.recovered().messages), (std::vector<std::uint64_t>{1, 2, 3}));
     EXPECT_EQ(store.recovered().torn_bytes, 0u);
-}
-
-TEST(OutboxStore, ACorruptedPayloadFailsItsChecksumAndEndsTheJournal) {
-    std::string text = outbox_journal_record({1, "t", "good"});
-    std::string bad = outbox_journal_record({2, "t", "flip"});
-    bad[bad.size() - 2] = 'X';
-    text += bad + outbox_journal_record({3, "t", "after"});
-    const auto r = parse_outbox_journal(text);
-    EXPECT_EQ(seqs(r.messages), std::vector<std::uint64_t>{1});
-    EXPECT_GT(r.torn_bytes, 0u);
-    // Garbage never throws.
-    EXPECT_TRUE(parse_outbox_journal("A 1 99999999999999999999 1 0\n").messages.empty());
-    EXPECT_TRUE(parse_outbox_journal("Z\nA").messages.empty());
 }
 
 TEST(OutboxStore, CompactionKeepsExactlyTheLiveMessages) {
