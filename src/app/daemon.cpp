@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/rendered_scene.hpp"
+#include "app/startup_reconcile.hpp"
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "core/telemetry_codec.hpp"
@@ -185,6 +186,7 @@ int Daemon::run() {
 void Daemon::start() {
     spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", kVersion,
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
+    announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root);
     broker_->start();
     serial_->start();
     const auto& jxl = opt_.config.jxl;
@@ -284,6 +286,7 @@ void Daemon::on_saved(const SavedFrame& s) {
         e.height = opt_.demo_height;
     }
     e.cycle = s.cycle;
+    if (!s.warning.empty()) record_error("camera " + s.camera + ": saved, but " + s.warning);
     spdlog::debug("saved {} ({} bytes, heading {})", s.relative_path, s.bytes, e.heading);
     broker_->publish_event(e);
 }
@@ -365,6 +368,7 @@ StatusReport Daemon::status() const {
     s.counters.events_published = broker_->events_published();
     s.counters.events_dropped = broker_->events_dropped();
     s.counters.commands_refused = commands_->refused();
+    s.counters.journal_records_skipped = broker_->journal().recovered().damaged_stretches;
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
     s.broker = broker_->broker_state();

@@ -43,6 +43,7 @@ Json counters_json(const Counters& c) {
     j["cycles_aborted"] = c.cycles_aborted;
     j["serial_reopens"] = c.serial_reopens;
     j["commands_refused"] = c.commands_refused;
+    j["journal_records_skipped"] = c.journal_records_skipped;
     return j;
 }
 
@@ -129,6 +130,7 @@ std::string to_json(const CamEvent& e) {
     j["cycle"] = e.cycle;
     j["id"] = e.id;
     j["seq"] = e.seq;
+    if (e.recovered) j["recovered"] = true;
     return dump(j);
 }
 

@@ -26,7 +26,13 @@ struct CamEvent {
     // Added by issue 4, after the original fields:
     std::string id;         ///< unique per saved file, the same on every resend: "<tower>/<file>"
     std::uint64_t seq = 0;  ///< per-tower sequence number, increasing, kept across restarts
+    /// Issue 9: announced at start-up for a file saved before a crash whose CamEvent was
+    /// never journaled; heading is then kRecoveredHeading and cycle 0. JSON only when true.
+    bool recovered = false;
 };
+
+/// The heading of a recovered CamEvent: unknown (the trigger's heading was never stored).
+inline constexpr int kRecoveredHeading = -1;
 
 std::string to_json(const CamEvent& e);
 
@@ -43,6 +49,7 @@ struct Counters {
     std::uint64_t serial_reopens = 0;
     std::uint64_t commands_refused =
         0;  ///< Command payloads refused before running (bad, retained)
+    std::uint64_t journal_records_skipped = 0;  ///< damaged outbox journal stretches at start
 };
 
 /// One camera's counters as Status reports them (issue 3, docs/cameras.md).

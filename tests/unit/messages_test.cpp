@@ -45,6 +45,16 @@ TEST(Messages, CamEventIsExactlyTheDocumentedText) {
               R"("cycle":17,"id":"T01/RGB/1765572000123.jxl","seq":42})");
 }
 
+TEST(Messages, ARecoveredCamEventEndsWithRecoveredTrueAndOthersCarryNoSuchField) {
+    CamEvent e = sample_event();
+    e.recovered = true;
+    e.heading = kRecoveredHeading;
+    const std::string json = to_json(e);
+    EXPECT_TRUE(json.ends_with(R"("seq":42,"recovered":true})")) << json;
+    EXPECT_NE(json.find(R"("heading":-1,)"), std::string::npos) << json;
+    EXPECT_EQ(to_json(sample_event()).find("recovered"), std::string::npos);
+}
+
 TEST(Messages, CamEventFieldTypes) {
     const Json j = Json::parse(to_json(sample_event()));
     EXPECT_TRUE(j["heading"].is_number_integer());
@@ -119,10 +129,11 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
     EXPECT_EQ(j["cameras_online"]["NIR"], false);
     EXPECT_EQ(j["queue_depths"]["RGB"], 2);
     EXPECT_EQ(j["queue_depths"]["NIR"], 0);
-    EXPECT_EQ(keys(j["counters"]),
-              (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
-                    "frames_failed", "events_published", "events_dropped", "cycles_completed",
-                    "cycles_aborted", "serial_reopens", "commands_refused"}));
+    EXPECT_EQ(
+        keys(j["counters"]),
+        (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
+              "frames_failed", "events_published", "events_dropped", "cycles_completed",
+              "cycles_aborted", "serial_reopens", "commands_refused", "journal_records_skipped"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }

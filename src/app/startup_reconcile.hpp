@@ -1,0 +1,23 @@
+#pragma once
+// Start-up reconcile (issue 9, docs/reliability.md): a file saved just before
+// a crash, whose CamEvent never reached the journal, is announced now with
+// `"recovered": true` (core/unannounced_files.hpp decides which; heading
+// kRecoveredHeading, cycle 0, width/height from the file's JPEG XL header).
+//
+// Threads: the control thread, once, before any camera starts (no file is
+// being written while the folders are listed).
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace fg {
+
+class BrokerSession;
+
+/// Publishes (through the outbox) a recovered CamEvent per unannounced file under root and
+/// records baselines for camera folders the journal does not know. Returns how many.
+std::size_t announce_unannounced_files(BrokerSession& broker, const std::string& tower,
+                                       const std::filesystem::path& root);
+
+}  // namespace fg

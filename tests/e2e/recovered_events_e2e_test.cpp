@@ -1,0 +1,119 @@
+// Black-box: the start-up reconcile of the real `firegimbal --sim` against a
+// real mosquitto. An image saved just before a crash whose CamEvent never
+// reached the journal (SIGKILL between the worker's rename and the control
+// thread's append) is announced at the next start with "recovered": true.
+//
+// The gap between rename and append is microseconds, too short to hit with a
+// signal on purpose, so the test makes the crash's result directly: it
+// SIGKILLs the daemon, then plants what such a crash leaves, a complete image
+// newer than every announced one (a copy of a real saved file under a later
+// name), and restarts the daemon.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "tests/support/mosquitto.hpp"
+#include "tests/support/mqtt_probe.hpp"
+#include "tests/support/process.hpp"
+
+namespace fg::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::string kPrefix = "GGS/FWT/T01/";
+
+class RecoveredEvents : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        broker_.start();
+        station_.connect(broker_.uri());
+        station_.subscribe(kPrefix + "CamEvent");
+        std::ostringstream c;
+        c << "[tower]\nname = T01\n"
+          << "[capture]\ninterval_s = 0\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
+          << "[storage]\nroot = " << storage().string() << "\n"
+          << "[mqtt]\nuri = " << broker_.uri() << "\nstatus_interval_s = 1\n"
+          << "reconnect_max_s = 1\nreconnect_min_s = 0.2\n"
+          << "[sim]\nslew_deg_s = 180\naccel_deg_s2 = 720\nsettle_ms = 100\n"
+          << "[camera.RGB]\nwidth = 160\nheight = 120\n";
+        write_file(dir_.path() / "firegimbal.ini", c.str());
+    }
+
+    void start_daemon() {
+        daemon_ =
+            Process::spawn({bin_path("firegimbal"), "--sim", "-c",
+                            (dir_.path() / "firegimbal.ini").string(), "--log-level", "debug"},
+                           dir_.path() / "firegimbal.log");
+    }
+
+    std::optional<Json> wait_event(const std::function<bool(const Json&)>& pred,
+                                   std::chrono::milliseconds timeout) {
+        const auto r = station_.wait_for(
+            [&](const Received& m) {
+                return m.topic == kPrefix + "CamEvent" && pred(Json::parse(m.payload));
+            },
+            timeout);
+        if (!r) return std::nullopt;
+        return Json::parse(r->payload);
+    }
+
+    fs::path storage() const { return dir_.path() / "images"; }
+    std::string log() const { return read_file(dir_.path() / "firegimbal.log"); }
+
+    TempDir dir_;
+    Mosquitto broker_;
+    MqttProbe station_;
+    Process daemon_;
+};
+
+TEST_F(RecoveredEvents, AnImageSavedButNeverJournaledBeforeASigkillIsAnnouncedAsRecovered) {
+    start_daemon();
+    const auto first = wait_event([](const Json&) { return true; }, 60s);
+    ASSERT_TRUE(first) << log();
+    daemon_.signal(SIGKILL);
+    ASSERT_TRUE(daemon_.wait_exit(10s));
+
+    // What a SIGKILL between rename and journal append leaves: a complete, newer image.
+    long long newest = 0;
+    for (const auto& f : fs::directory_iterator(storage() / "RGB")) {
+        if (f.path().extension() == ".jxl") newest = std::max(newest, std::stoll(f.path().stem()));
+    }
+    const std::string planted = "RGB/" + std::to_string(newest + 1) + ".jxl";
+    fs::copy_file(storage() / first->at("file").get<std::string>(), storage() / planted);
+
+    std::set<std::string> announced_before;
+    for (const auto& m : station_.messages())
+        announced_before.insert(Json::parse(m.payload).at("file").get<std::string>());
+    start_daemon();
+    const auto recovered = wait_event([&](const Json& e) { return e.at("file") == planted; }, 30s);
+    ASSERT_TRUE(recovered) << "no CamEvent for " << planted << "\n" << log();
+    EXPECT_EQ(recovered->value("recovered", false), true) << *recovered;
+    EXPECT_EQ(recovered->at("heading"), -1) << "heading unknown: " << *recovered;
+    EXPECT_EQ(recovered->at("cycle"), 0) << *recovered;
+    EXPECT_EQ(recovered->at("timestamp"), newest + 1);
+    EXPECT_EQ(recovered->at("width"), first->at("width")) << "from the JPEG XL header";
+    EXPECT_EQ(recovered->at("height"), first->at("height"));
+    EXPECT_EQ(recovered->at("bytes").get<std::uint64_t>(), fs::file_size(storage() / planted));
+    EXPECT_EQ(recovered->at("id"), "T01/" + planted);
+    // A file announced before the crash is never announced again as recovered.
+    for (const auto& m : station_.messages()) {
+        if (m.topic != kPrefix + "CamEvent") continue;
+        const Json e = Json::parse(m.payload);
+        if (e.value("recovered", false)) {
+            EXPECT_EQ(announced_before.count(e.at("file")), 0u) << e << "\n" << log();
+        }
+    }
+    daemon_.signal(SIGTERM);
+    EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
+}
+
+}  // namespace
+}  // namespace fg::test
