@@ -94,7 +94,7 @@ bool Reader::short_record(std::string_view line) {
     const std::size_t sp = line.find(' ', 2);
     UnixMs ms = 0;
     if (!line.starts_with("M ") || sp == std::string_view::npos || sp + 1 >= line.size() ||
-        !to_int(line.substr(2, sp - 2), ms)) {
+        line.size() - sp - 1 > kMaxCameraName || !to_int(line.substr(2, sp - 2), ms)) {
         return false;
     }
     const std::string camera(line.substr(sp + 1));

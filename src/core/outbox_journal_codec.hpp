@@ -9,10 +9,11 @@
 //   D <seq>\n                                           seq was acknowledged/dropped
 //   M <unix_ms> <camera>\n                              newest CamEvent announced for camera
 //
-// Numbers are decimal, crc32 is 8 lowercase hex digits (IEEE 802.3, the
-// zlib/PNG CRC-32) over topic + payload. An `A` header line is at most
-// kMaxHeaderLine bytes. `M` records (since issue 9) let start-up find the
-// image files whose CamEvent was never journaled; older journals have none.
+// Camera names are 1..256 bytes without '\n'. Numbers are decimal, crc32 is
+// 8 lowercase hex digits (IEEE 802.3, the zlib/PNG CRC-32) over topic +
+// payload. An `A` header line is at most kMaxHeaderLine bytes. `M` records
+// (since issue 9) let start-up find the image files whose CamEvent was never
+// journaled; older journals have none.
 //
 // Damage: a record that is incomplete, malformed or fails its checksum is
 // skipped, and reading resumes at the next `A` record whose checksum is

@@ -112,6 +112,8 @@ TEST(OutboxJournalCodec, ACameraNameThatCannotBeStoredGivesNoRecord) {
     EXPECT_EQ(journal_announced_record("", 1), "");
     EXPECT_EQ(journal_announced_record("a\nb", 1), "");
     EXPECT_EQ(journal_announced_record(std::string(300, 'c'), 1), "");
+    // ... and such a record is damage when read, so what is read can always be written.
+    EXPECT_TRUE(parse_outbox_journal("M 1 " + std::string(300, 'c') + "\n").announced.empty());
 }
 
 }  // namespace
