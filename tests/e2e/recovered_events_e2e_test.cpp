@@ -7,7 +7,9 @@
 // signal on purpose, so the test makes the crash's result directly: it
 // SIGKILLs the daemon, then plants what such a crash leaves, a complete image
 // newer than every announced one (a copy of a real saved file under a later
-// name), and restarts the daemon.
+// name), and restarts the daemon. A damaged journal (issue 9 items 1 and 2)
+// no longer stops the start: the records around the damage are delivered
+// and Status counts what was skipped.
 
 #include <gtest/gtest.h>
 
@@ -17,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/outbox_journal_codec.hpp"
 #include "tests/support/mosquitto.hpp"
 #include "tests/support/mqtt_probe.hpp"
 #include "tests/support/process.hpp"
@@ -111,6 +114,36 @@ TEST_F(RecoveredEvents, AnImageSavedButNeverJournaledBeforeASigkillIsAnnouncedAs
             EXPECT_EQ(announced_before.count(e.at("file")), 0u) << e << "\n" << log();
         }
     }
+    daemon_.signal(SIGTERM);
+    EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
+}
+
+TEST_F(RecoveredEvents, ADamagedJournalStartsTheDaemonDeliversTheRecordsAroundItAndCountsIt) {
+    // A journal with a length that used to wrap (a crash loop at every start) between two
+    // good records.
+    auto record = [](std::uint64_t seq) {
+        return journal_message_record(
+            {seq, kPrefix + "CamEvent", R"({"file":"RGB/)" + std::to_string(seq) + R"(.jxl"})"});
+    };
+    // 2^63 + 2^63 wraps to 0: the old parser passed its check and substr threw.
+    const std::string damage = "A 2 9223372036854775808 9223372036854775808 00000000\n\n";
+    fs::create_directories(storage() / ".outbox");
+    write_file(storage() / ".outbox" / "outbox.journal", "N 1\n" + record(1) + damage + record(3));
+    station_.subscribe(kPrefix + "Status");
+    start_daemon();
+    for (const char* file : {"RGB/1.jxl", "RGB/3.jxl"})
+        EXPECT_TRUE(wait_event([&](const Json& e) { return e.at("file") == file; }, 30s))
+            << file << "\n"
+            << log();
+    const auto status = station_.wait_for(
+        [](const Received& m) {
+            return m.topic == kPrefix + "Status" &&
+                   Json::parse(m.payload)["counters"]["journal_records_skipped"] == 1;
+        },
+        30s);
+    EXPECT_TRUE(status) << "Status does not count the damaged stretch\n" << log();
+    EXPECT_NE(log().find("skipped 1 damaged stretch(es) of the outbox journal"), std::string::npos)
+        << log();
     daemon_.signal(SIGTERM);
     EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
 }

@@ -90,8 +90,10 @@ TEST(OutboxJournalCodec, LengthsThatWouldWrapPastTheEndAreDamageNotACrash) {
     const std::string max = std::to_string(std::numeric_limits<std::size_t>::max());
     for (const std::string& header : std::vector<std::string>{
              "A 1 " + max + " 2 00000000\n", "A 1 2 " + max + " 00000000\n",
-             "A 1 " + max + " " + max + " 00000000\n", "A 1 99999999999999999999 1 0\n"}) {
-        const JournalContents r = parse_outbox_journal(header + "ab\n" + rec(2, "after"));
+             "A 1 " + max + " " + max + " 00000000\n", "A 1 99999999999999999999 1 0\n",
+             // 2^63 + 2^63 + 1 == 1: the old check passed, substr threw
+             "A 1 9223372036854775808 9223372036854775808 0\n"}) {
+        const JournalContents r = parse_outbox_journal(header + "\nab\n" + rec(2, "after"));
         EXPECT_EQ(seqs(r), std::vector<std::uint64_t>{2}) << header;
         EXPECT_EQ(r.damaged_stretches, 1u) << header;
     }
