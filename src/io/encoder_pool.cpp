@@ -130,7 +130,8 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
     for (int attempt = 0; attempt < kMaxNameAttempts; ++attempt) {
         const UnixMs unix_ms = frame.tag.unix_ms + attempt;
         const std::string relative = frame.camera + "/" + std::to_string(unix_ms) + ".jxl";
-        const WriteOutcome out = write_file_atomically(settings.root / relative, bytes);
+        const WriteOutcome out =
+            write_file_atomically(settings.root / relative, bytes, settings.file_ops);
         if (out.status == WriteStatus::Exists) continue;  // never reuse a name: try the next ms
         if (!out.ok()) return fail(frame.camera, out.error);
 

@@ -22,6 +22,7 @@
 
 #include "core/frame.hpp"
 #include "io/jxl_encoder.hpp"  // JxlSettings
+#include "io/posix_file.hpp"   // FileOps
 
 namespace fg {
 
@@ -45,6 +46,8 @@ struct EncoderPoolSettings {
     JxlSettings jxl;
     /// --demo: write this file's bytes instead of encoding (size from the frame).
     std::filesystem::path demo_file;
+    /// The writes' system calls (tests make them fail); shared by every worker.
+    FileOps file_ops = FileOps::system();
 };
 
 class EncoderPool {

@@ -5,12 +5,16 @@
 #include "io/encoder_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -140,6 +144,7 @@ class EncoderPoolTest : public ::testing::Test {
         s.workers = workers;
         s.queue_depth = depth;
         s.demo_file = demo_file_;
+        if (file_ops_) s.file_ops = *file_ops_;
         EncoderPool::Handlers h;
         h.on_saved = [this](const SavedFrame& f) { rec_.saved(root(), f); };
         h.on_failed = [this](const std::string& c, const std::string& e) { rec_.failed(c, e); };
@@ -156,6 +161,7 @@ class EncoderPoolTest : public ::testing::Test {
     test::TempDir dir_{"fg-pool-test"};
     Recorder rec_;
     fs::path demo_file_;
+    std::optional<FileOps> file_ops_;
     std::unique_ptr<EncoderPool> pool_;
 };
 
@@ -314,6 +320,31 @@ TEST_F(EncoderPoolTest, WriteErrorIsReportedWithErrnoTextAndOtherCamerasGoOn) {
     EXPECT_NE(failures[0].second.find((root() / "RGB").string()), std::string::npos)
         << failures[0].second;
     EXPECT_EQ(rec_.saved_frames()[0].relative_path, "NIR/1.jxl");
+}
+
+TEST_F(EncoderPoolTest, AFailedFolderFsyncAfterTheRenameIsReportedAsSavedWithAWarning) {
+    FileOps ops = FileOps::system();
+    ops.fsync = [](int fd) {
+        struct stat st {};
+        if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+            errno = EIO;
+            return -1;
+        }
+        return ::fsync(fd);
+    };
+    file_ops_ = ops;
+    auto pool = make_pool(1, 10, false);
+    pool->submit(make_frame("RGB", 5));
+    ASSERT_TRUE(rec_.wait_saved(1));
+    pool->shutdown();
+    EXPECT_TRUE(rec_.failures().empty()) << rec_.failures()[0].second;
+    EXPECT_EQ(pool->frames_failed(), 0u);
+    const SavedFrame s = rec_.saved_frames()[0];
+    EXPECT_EQ(s.relative_path, "RGB/5.jxl");
+    EXPECT_NE(s.warning.find("fsync folder " + (root() / "RGB").string() + ": Input/output error"),
+              std::string::npos)
+        << s.warning;
+    EXPECT_TRUE(fs::exists(root() / "RGB" / "5.jxl"));
 }
 
 TEST_F(EncoderPoolTest, CameraNameThatWouldLeaveTheRootIsRefused) {
