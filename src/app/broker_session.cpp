@@ -7,6 +7,7 @@
 
 #include "app/component_settings.hpp"
 #include "core/config_check.hpp"
+#include "io/posix_file.hpp"
 #include "io/wall_clock.hpp"
 
 namespace fg {
@@ -35,6 +36,10 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
       store_(open_store(config)),
       flush_timer_(io),
       retry_timer_(io) {
+    if (!config.mqtt.password_file.empty()) {
+        if (auto warning = readable_by_others_warning(config.mqtt.password_file); !warning.empty())
+            spdlog::warn("[mqtt] password_file: {}", warning);
+    }
     MqttLink::Handlers h;
     h.on_connected = [this] { on_connected(); };
     h.on_disconnected = [this](const std::string& reason) { on_disconnected(reason); };
@@ -72,9 +77,11 @@ void BrokerSession::restore_from_journal() {
         spdlog::info("mqtt: {} undelivered CamEvent(s) recovered from {}", outbox_.size(),
                      store_->path().string());
     }
-    if (r.torn_bytes > 0) {
-        spdlog::warn("mqtt: ignored a torn last record ({} bytes) in {}", r.torn_bytes,
-                     store_->path().string());
+    if (r.damaged_stretches > 0) {
+        spdlog::warn(
+            "mqtt: skipped {} damaged stretch(es) of the outbox journal {} ({} bytes, {} of them "
+            "a torn last record); every valid record around them was kept",
+            r.damaged_stretches, store_->path().string(), r.damaged_bytes, r.torn_bytes);
     }
 }
 
@@ -89,7 +96,8 @@ void BrokerSession::publish_event(CamEvent event) {
     std::string payload = to_json(event);
     const std::uint64_t seq = outbox_.push(topic, payload);
     // Durable before it is published: a crash from here on cannot lose it.
-    journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}));
+    journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}, event.camera,
+                                  event.timestamp));
     forget_evicted();
     pump();
 }

@@ -130,14 +130,15 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
     for (int attempt = 0; attempt < kMaxNameAttempts; ++attempt) {
         const UnixMs unix_ms = frame.tag.unix_ms + attempt;
         const std::string relative = frame.camera + "/" + std::to_string(unix_ms) + ".jxl";
-        const WriteOutcome out = write_file_atomically(settings.root / relative, bytes);
+        const WriteOutcome out =
+            write_file_atomically(settings.root / relative, bytes, settings.file_ops);
         if (out.status == WriteStatus::Exists) continue;  // never reuse a name: try the next ms
         if (!out.ok()) return fail(frame.camera, out.error);
 
         const DisplayedSize size = displayed_size(frame);
-        SavedFrame saved_frame{frame.camera,    unix_ms,    frame.tag.heading_deg,
-                               frame.tag.cycle, relative,   bytes.size(),
-                               size.width,      size.height};
+        SavedFrame saved_frame{frame.camera,    unix_ms,     frame.tag.heading_deg,
+                               frame.tag.cycle, relative,    bytes.size(),
+                               size.width,      size.height, out.warning};
         ++saved;
         if (handlers.on_saved) handlers.on_saved(saved_frame);
         return;

@@ -22,6 +22,7 @@
 
 #include "core/frame.hpp"
 #include "io/jxl_encoder.hpp"  // JxlSettings
+#include "io/posix_file.hpp"   // FileOps
 
 namespace fg {
 
@@ -34,6 +35,8 @@ struct SavedFrame {
     std::uint64_t bytes = 0;
     std::uint32_t width = 0;  ///< as displayed, after the stored rotation
     std::uint32_t height = 0;
+    /// Saved, but a folder fsync failed: the entry may not survive a power cut. Empty: none.
+    std::string warning;
 };
 
 struct EncoderPoolSettings {
@@ -43,6 +46,8 @@ struct EncoderPoolSettings {
     JxlSettings jxl;
     /// --demo: write this file's bytes instead of encoding (size from the frame).
     std::filesystem::path demo_file;
+    /// The writes' system calls (tests make them fail); shared by every worker.
+    FileOps file_ops = FileOps::system();
 };
 
 class EncoderPool {
