@@ -3,7 +3,8 @@
 // Invariants (any violation aborts, which libFuzzer reports as a crash):
 // - splitting is independent of how the bytes are chunked into feeds;
 // - a line is never empty, never holds '\n' and is never longer than the splitter's limit;
-// - an accepted line has hdg in [0, 360], flags 0/1 and finite decimals;
+// - an accepted line has hdg in [0, 360], flags 0/1, finite decimals and every integer in
+//   its wire-format range;
 // - format(parse(x)) parses again (unless huge decimals make it TooLong) to the same integers
 //   and the decimals rounded to 0.01, and that value is a fixed point of format -> parse.
 #include <algorithm>
@@ -70,6 +71,14 @@ void check_line(std::string_view line) {
           "flag other than 0/1", line);
     check(std::isfinite(t.hdg) && std::isfinite(t.humid) && std::isfinite(t.temp),
           "non-finite value accepted", line);
+    // The header's ranges: |Xerr| and |Xenc| fit an int32, so MotorHealth's llabs is defined.
+    const auto within = [](std::int64_t v, std::int64_t lo, std::int64_t hi) {
+        return v >= lo && v <= hi;
+    };
+    check(within(t.Xenc, INT32_MIN, INT32_MAX) && within(t.Xerr, INT32_MIN, INT32_MAX) &&
+              within(t.sgt_val, -65535, 65535) && within(t.control_status, -32768, 32767) &&
+              within(t.fan_pwm, 0, 1000000),
+          "integer outside its wire-format range accepted", line);
     check(line.size() <= fg::kMaxTelemetryLine + 1, "overlong line accepted", line);
     check_round_trip(t, line);
 }

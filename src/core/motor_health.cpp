@@ -1,12 +1,18 @@
 #include "core/motor_health.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace fg {
 namespace {
+
+// |v| without overflow: std::llabs(INT64_MIN) is undefined. The codec accepts only
+// int32 Xerr (core/telemetry_codec.hpp), but MotorHealth takes any MotorTelemetry.
+std::uint64_t magnitude(std::int64_t v) {
+    return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
 
 std::string num(double v) {
     char buf[32];
@@ -61,7 +67,8 @@ HealthEvents MotorHealth::on_telemetry(const MotorTelemetry& t, TimePoint now) {
           "position deviation (deviation_warn = 1, Xerr = " + std::to_string(t.Xerr) + ")", out);
     // While driving, Xerr is the controller's tracking lag: judged only at rest.
     if (t.is_moving == s_.stationary_is_moving) {
-        track(Fault::PositionError, std::llabs(t.Xerr) > s_.xerr_max, good_xerr_,
+        track(Fault::PositionError, magnitude(t.Xerr) > static_cast<std::uint64_t>(s_.xerr_max),
+              good_xerr_,
               "position error Xerr = " + std::to_string(t.Xerr) + " counts beyond xerr_max " +
                   std::to_string(s_.xerr_max) + " at rest",
               out);

@@ -5,7 +5,9 @@
 
 namespace fg {
 
-/// The eleven values of a telemetry line, under their protocol names.
+/// The eleven values of a telemetry line, under their protocol names. The integers are
+/// held as int64 but the codec accepts only the ranges of its wire-format table
+/// (core/telemetry_codec.hpp): Xenc/Xerr fit an int32, so |Xerr| never overflows.
 struct MotorTelemetry {
     std::int64_t Xenc = 0;            ///< encoder position, counts
     std::int64_t Xerr = 0;            ///< position error, counts

@@ -15,22 +15,27 @@ enum class Kind { Literal, Integer, Flag, Degrees, Decimal };
 struct FieldSpec {
     const char* name;
     Kind kind;
+    std::int64_t min = 0;  ///< Integer: the range the firmware can produce (the header's table)
+    std::int64_t max = 0;
 };
+
+constexpr std::int64_t kInt32Min = std::numeric_limits<std::int32_t>::min();
+constexpr std::int64_t kInt32Max = std::numeric_limits<std::int32_t>::max();
 
 // Index i is wire field i + 1.
 constexpr std::array<FieldSpec, kTelemetryFields> kFields{{
     {"$", Kind::Literal},
-    {"Xenc", Kind::Integer},
-    {"Xerr", Kind::Integer},
-    {"sgt_val", Kind::Integer},
+    {"Xenc", Kind::Integer, kInt32Min, kInt32Max},
+    {"Xerr", Kind::Integer, kInt32Min, kInt32Max},
+    {"sgt_val", Kind::Integer, -65535, 65535},
     {"sgt_stat", Kind::Flag},
     {"is_moving", Kind::Flag},
-    {"control_status", Kind::Integer},
+    {"control_status", Kind::Integer, -32768, 32767},
     {"hdg", Kind::Degrees},
     {"deviation_warn", Kind::Flag},
     {"humid", Kind::Decimal},
     {"temp", Kind::Decimal},
-    {"fan_pwm", Kind::Integer},
+    {"fan_pwm", Kind::Integer, 0, 1000000},
 }};
 
 // Quotes outside text for a log line: non-printable bytes as \xNN, long text cut.
@@ -60,8 +65,10 @@ TelemetryRejection reject(TelemetryFault fault, std::size_t index, std::string_v
     return {fault, name, std::move(msg)};
 }
 
-constexpr const char* kIntAllowed =
-    "allowed a decimal integer in [-9223372036854775808, 9223372036854775807]";
+std::string int_allowed(std::size_t index) {
+    return "allowed a decimal integer in [" + std::to_string(kFields[index].min) + ", " +
+           std::to_string(kFields[index].max) + "]";
+}
 
 // True when the text is a whole from_chars decimal that is NaN or infinite ("nan", "-inf").
 bool is_non_finite_text(std::string_view text) {
@@ -70,26 +77,35 @@ bool is_non_finite_text(std::string_view text) {
     return ec == std::errc{} && end == text.data() + text.size() && !std::isfinite(v);
 }
 
-std::optional<TelemetryRejection> parse_integer(std::string_view text, std::size_t index,
-                                                std::int64_t& out) {
+// Any int64 first, then the field's own range (flags check theirs in parse_flag).
+std::optional<TelemetryRejection> parse_int64(std::string_view text, std::size_t index,
+                                              std::int64_t& out) {
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
     const bool whole = end == text.data() + text.size();
     if (ec == std::errc::result_out_of_range && whole) {
         return reject(TelemetryFault::OutOfRange, index, text,
-                      std::string("out of range, ") + kIntAllowed);
+                      "out of range, " + int_allowed(index));
     }
     if (ec == std::errc{} && whole && !text.empty()) return std::nullopt;
     if (is_non_finite_text(text)) {
-        return reject(TelemetryFault::NotFinite, index, text,
-                      std::string("not finite, ") + kIntAllowed);
+        return reject(TelemetryFault::NotFinite, index, text, "not finite, " + int_allowed(index));
     }
-    return reject(TelemetryFault::NotANumber, index, text,
-                  std::string("not an integer, ") + kIntAllowed);
+    return reject(TelemetryFault::NotANumber, index, text, "not an integer, " + int_allowed(index));
+}
+
+std::optional<TelemetryRejection> parse_integer(std::string_view text, std::size_t index,
+                                                std::int64_t& out) {
+    if (auto bad = parse_int64(text, index, out)) return bad;
+    if (out < kFields[index].min || out > kFields[index].max) {
+        return reject(TelemetryFault::OutOfRange, index, text,
+                      "out of range, " + int_allowed(index));
+    }
+    return std::nullopt;
 }
 
 std::optional<TelemetryRejection> parse_flag(std::string_view text, std::size_t index, int& out) {
     std::int64_t v = 0;
-    if (auto bad = parse_integer(text, index, v)) {
+    if (auto bad = parse_int64(text, index, v)) {
         const char* what = bad->fault == TelemetryFault::NotFinite    ? "not finite"
                            : bad->fault == TelemetryFault::OutOfRange ? "out of range"
                                                                       : "not an integer";

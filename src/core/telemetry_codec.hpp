@@ -9,17 +9,22 @@
 // | #  | field          | type    | unit              | allowed                            |
 // |----|----------------|---------|-------------------|------------------------------------|
 // |  1 | $              | literal | -                 | exactly `$`                        |
-// |  2 | Xenc           | integer | encoder counts    | int64                              |
-// |  3 | Xerr           | integer | encoder counts    | int64                              |
-// |  4 | sgt_val        | integer | StallGuard value  | int64                              |
+// |  2 | Xenc           | integer | encoder counts    | int32 [-2147483648, 2147483647]    |
+// |  3 | Xerr           | integer | encoder counts    | int32 [-2147483648, 2147483647]    |
+// |  4 | sgt_val        | integer | StallGuard value  | [-65535, 65535]                    |
 // |  5 | sgt_stat       | flag    | 1 = stall         | 0 or 1                             |
 // |  6 | is_moving      | flag    | see [motion]      | 0 or 1                             |
-// |  7 | control_status | integer | controller code   | int64                              |
+// |  7 | control_status | integer | controller code   | [-32768, 32767]                    |
 // |  8 | hdg            | decimal | degrees           | [0, 360], finite                   |
 // |  9 | deviation_warn | flag    | 1 = deviation     | 0 or 1                             |
 // | 10 | humid          | decimal | relative humid. % | finite                             |
 // | 11 | temp           | decimal | degrees Celsius   | finite                             |
-// | 12 | fan_pwm        | integer | controller units  | int64                              |
+// | 12 | fan_pwm        | integer | controller units  | [0, 1000000]                       |
+//
+// The integer ranges are what the firmware can produce (32-bit encoder registers, a
+// 10-bit StallGuard reading, small status codes, a PWM duty up to the largest
+// [health] fan_max_pwm), with room to spare; anything beyond is garbage (wrong baud,
+// line noise) and is rejected, so no later arithmetic (|Xerr|) can overflow.
 //
 // Numbers must parse WHOLE with std::from_chars: an optional '-', digits (decimals may have a
 // fraction and an exponent); no '+', no spaces, no hex, no trailing text ("12abc" is rejected).

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "tests/support/fake_time.hpp"
 
@@ -108,6 +109,18 @@ TEST(MotorHealth, XerrAtTheLimitIsFine) {
     MotorTelemetry t = good();
     t.Xerr = 100;
     EXPECT_TRUE(h.on_telemetry(t, at(1)).empty());
+}
+
+// Issue 9 item 12: std::llabs(INT64_MIN) is undefined and in practice stays negative,
+// so the most negative Xerr passed as "within xerr_max".
+TEST(MotorHealth, TheMostNegativeXerrIsAPositionErrorNotUndefinedBehaviour) {
+    for (const std::int64_t x : {INT64_MIN, INT64_MIN + 1, std::int64_t{INT32_MIN}}) {
+        MotorHealth h(settings(), at(0));
+        MotorTelemetry t = good();
+        t.Xerr = x;
+        EXPECT_TRUE(has(h.on_telemetry(t, at(1)), K::TrustLost)) << x;
+        EXPECT_FALSE(h.position_trusted()) << x;
+    }
 }
 
 TEST(MotorHealth, TwoFaultsKeepTrustLostUntilBothClear) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fg {
@@ -79,8 +80,16 @@ TEST(TelemetryCodec, AcceptsHeadingBoundaries) {
 }
 
 TEST(TelemetryCodec, AcceptsIntegerLimitsNegativesAndExponents) {
-    EXPECT_EQ(accept(with_field(2, "9223372036854775807")).Xenc, INT64_MAX);
-    EXPECT_EQ(accept(with_field(3, "-9223372036854775808")).Xerr, INT64_MIN);
+    EXPECT_EQ(accept(with_field(2, "2147483647")).Xenc, INT32_MAX);
+    EXPECT_EQ(accept(with_field(2, "-2147483648")).Xenc, INT32_MIN);
+    EXPECT_EQ(accept(with_field(3, "-2147483648")).Xerr, INT32_MIN);
+    EXPECT_EQ(accept(with_field(3, "2147483647")).Xerr, INT32_MAX);
+    EXPECT_EQ(accept(with_field(4, "-65535")).sgt_val, -65535);
+    EXPECT_EQ(accept(with_field(4, "65535")).sgt_val, 65535);
+    EXPECT_EQ(accept(with_field(7, "-32768")).control_status, -32768);
+    EXPECT_EQ(accept(with_field(7, "32767")).control_status, 32767);
+    EXPECT_EQ(accept(with_field(12, "0")).fan_pwm, 0);
+    EXPECT_EQ(accept(with_field(12, "1000000")).fan_pwm, 1000000);
     EXPECT_DOUBLE_EQ(accept(with_field(11, "-12.5")).temp, -12.5);
     EXPECT_DOUBLE_EQ(accept(with_field(10, "4.55e1")).humid, 45.5);
 }
@@ -172,6 +181,30 @@ TEST(TelemetryCodec, RejectsIntegersBeyondInt64) {
                     "99999999999999999999");
 }
 
+// Issue 9 item 12: an int64 extreme such as Xerr = INT64_MIN once reached
+// std::llabs in MotorHealth (undefined); no firmware sends such values.
+TEST(TelemetryCodec, RejectsIntegersBeyondTheRangesTheFirmwareProduces) {
+    const std::vector<std::tuple<std::size_t, std::string, std::string>> cases = {
+        {2, "Xenc", "2147483648"},
+        {2, "Xenc", "-2147483649"},
+        {3, "Xerr", "-9223372036854775808"},
+        {3, "Xerr", "2147483648"},
+        {4, "sgt_val", "65536"},
+        {4, "sgt_val", "-65536"},
+        {7, "control_status", "32768"},
+        {7, "control_status", "-32769"},
+        {12, "fan_pwm", "-1"},
+        {12, "fan_pwm", "1000001"}};
+    for (const auto& [number, name, text] : cases) {
+        expect_rejected(with_field(number, text), TelemetryFault::OutOfRange, name, text);
+    }
+    const auto r = rejection(with_field(3, "-9223372036854775808"));
+    EXPECT_NE(r.message.find("allowed a decimal integer in [-2147483648, 2147483647]"),
+              std::string::npos)
+        << r.message;
+    EXPECT_NE(rejection(with_field(12, "-1")).message.find("[0, 1000000]"), std::string::npos);
+}
+
 TEST(TelemetryCodec, RejectsDecimalsBeyondDouble) {
     expect_rejected(with_field(10, "1e400"), TelemetryFault::OutOfRange, "humid", "1e400");
 }
@@ -246,8 +279,11 @@ TEST(TelemetryCodec, FormatRoundsDecimalsToTwoPlaces) {
 TEST(TelemetryCodec, FormatThenParseRoundTrips) {
     std::vector<MotorTelemetry> cases = {MotorTelemetry{}, sample()};
     auto extremes = sample();
-    extremes.Xenc = INT64_MIN;
-    extremes.Xerr = INT64_MAX;
+    extremes.Xenc = INT32_MIN;
+    extremes.Xerr = INT32_MAX;
+    extremes.sgt_val = -65535;
+    extremes.control_status = 32767;
+    extremes.fan_pwm = 1000000;
     extremes.hdg = 360.0;
     extremes.humid = 100.0;
     extremes.temp = -273.15;
