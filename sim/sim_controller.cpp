@@ -129,7 +129,9 @@ void SimController::tick() {
     heading_.store(model_.heading(now), std::memory_order_relaxed);
     if (model_.faults().silent) return;  // injected: the controller went quiet
     const bool bare = ++ticks_ % kBareNewlineEvery == 0;
-    const std::string line = format_telemetry(model_.telemetry(now)) + (bare ? "\n" : "\r\n");
+    const std::string line = model_.faults().garbled
+                                 ? garbled_line(ticks_)
+                                 : format_telemetry(model_.telemetry(now)) + (bare ? "\n" : "\r\n");
     const std::size_t written = pty_.write_or_drop(line);
     if (written == line.size()) {
         sent_.fetch_add(1);

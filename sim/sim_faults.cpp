@@ -30,9 +30,21 @@ std::optional<T> number(std::string_view v) {
 }
 
 constexpr const char* kAllowed =
-    "allowed: stall on|off, deviation on|off, xerr N, silence on|off, temp C|off, clear";
+    "allowed: stall on|off, deviation on|off, xerr N, silence on|off, garble on|off, temp "
+    "C|off, clear";
 
 }  // namespace
+
+std::string garbled_line(std::uint64_t seed) {
+    std::string line(kGarbledLineBytes, '\0');
+    std::uint64_t x = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    for (char& c : line) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        const auto b = static_cast<unsigned char>(x >> 56);
+        c = static_cast<char>(b == '\n' ? '~' : b);  // a '\n' would end the line early
+    }
+    return line + "\r\n";
+}
 
 std::optional<std::string> apply_fault_line(std::string_view raw, SimFaults& f) {
     const std::string_view line = trim(raw);
@@ -45,10 +57,13 @@ std::optional<std::string> apply_fault_line(std::string_view raw, SimFaults& f) 
         f = SimFaults{};
         return std::nullopt;
     }
-    if (word == "stall" || word == "deviation" || word == "silence") {
+    if (word == "stall" || word == "deviation" || word == "silence" || word == "garble") {
         const auto v = on_off(arg);
         if (!v) return bad + kAllowed;
-        (word == "stall" ? f.stall : word == "deviation" ? f.deviation : f.silent) = *v;
+        (word == "stall"       ? f.stall
+         : word == "deviation" ? f.deviation
+         : word == "silence"   ? f.silent
+                               : f.garbled) = *v;
         return std::nullopt;
     }
     if (word == "xerr") {

@@ -10,11 +10,14 @@
 // | deviation on|off   | deviation_warn = 1                                             |
 // | xerr N             | N counts added to Xerr (0 = off), integer                      |
 // | silence on|off     | no telemetry lines at all (staleness)                          |
+// | garble on|off      | each telemetry line is replaced by kGarbledLineBytes bytes of  |
+// |                    |   noise before its terminator (as a wrong baud rate reads)     |
 // | temp C|off         | the temperature reads C degrees (off: the normal drift)        |
 // | clear              | all of the above off                                           |
 //
 // Pure parsing; no state beyond the struct.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -27,10 +30,18 @@ struct SimFaults {
     bool deviation = false;
     std::int64_t xerr_offset = 0;
     bool silent = false;
+    bool garbled = false;
     std::optional<double> temp_c;
 
     bool operator==(const SimFaults&) const = default;
 };
+
+/// Longer than the daemon's 512-byte line limit (core/line_splitter.hpp).
+inline constexpr std::size_t kGarbledLineBytes = 600;
+
+/// What `garble on` sends instead of a telemetry line: kGarbledLineBytes bytes of
+/// noise (no '\n' among them), then "\r\n". `seed` varies the noise.
+std::string garbled_line(std::uint64_t seed);
 
 /// Applies one control line to `faults`; returns the error (naming the line and what is
 /// allowed) and leaves `faults` unchanged when the line is not understood.

@@ -98,34 +98,60 @@ void CaptureDriver::handle(const HealthEvents& events) {
     if (trust_changed) update_hold();
 }
 
+void CaptureDriver::on_kept_answered(std::uint64_t cycle, const std::string& camera) {
+    if (!running_) return;
+    execute(cycle_.on_kept_answered(cycle, camera, Clock::now()));
+}
+
+void CaptureDriver::on_camera_gone(const std::string& camera) {
+    if (!running_) return;
+    execute(cycle_.on_camera_gone(camera, Clock::now()));
+}
+
 void CaptureDriver::execute(const Actions& actions) {
     ++depth_;
-    std::optional<std::string> timed_out;
-    for (const auto& a : actions) {
-        std::visit(
-            [&](const auto& act) {
-                using T = std::decay_t<decltype(act)>;
-                if constexpr (std::is_same_v<T, action::SendCommand>) {
-                    hooks_.send_line(encode_command(act.command));
-                } else if constexpr (std::is_same_v<T, action::Trigger>) {
-                    TriggerTag tag = act.tag;
-                    tag.unix_ms = unix_now_ms();
-                    hooks_.trigger_all(tag);
-                } else if constexpr (std::is_same_v<T, action::CycleFinished>) {
-                    hooks_.on_finished(act.cycle);
-                } else if constexpr (std::is_same_v<T, action::CycleAborted>) {
-                    hooks_.on_aborted(act.cycle, act.reason);
-                    if (act.stop_timeout) timed_out = act.reason;
-                } else {
-                    spdlog::info("sweep: resume_after expired, back to the automatic sweep");
-                    if (hooks_.on_resumed) hooks_.on_resumed();
-                }
-            },
-            a);
-    }
-    // After the actions: the fault may hold the cycle, which answers with more actions.
-    if (timed_out) handle(health_.on_stop_timeout(*timed_out, Clock::now()));
+    Followups f;
+    for (const auto& a : actions)
+        apply(a, f);
+    // After the actions, so the cycle hears of them in a state that has settled.
+    if (f.kept) execute(cycle_.on_kept_triggered(f.kept->first, f.kept->second, Clock::now()));
+    if (f.send_failed) execute(cycle_.on_send_failed(*f.send_failed, Clock::now()));
+    // The fault may hold the cycle, which answers with more actions.
+    if (f.timed_out) handle(health_.on_stop_timeout(*f.timed_out, Clock::now()));
     if (--depth_ == 0) rearm();
+}
+
+void CaptureDriver::apply(const CaptureAction& action, Followups& f) {
+    std::visit(
+        [&](const auto& act) {
+            using T = std::decay_t<decltype(act)>;
+            if constexpr (std::is_same_v<T, action::SendCommand>) {
+                if (auto error = hooks_.send_line(encode_command(act.command))) {
+                    f.send_failed = std::move(error);
+                }
+            } else if constexpr (std::is_same_v<T, action::Trigger>) {
+                TriggerTag tag = act.tag;
+                tag.unix_ms = unix_now_ms();
+                std::vector<std::string> took = hooks_.trigger_all(tag);
+                if (tag.keep) f.kept.emplace(tag.cycle, std::move(took));
+            } else if constexpr (std::is_same_v<T, action::CycleFinished>) {
+                if (!act.missing.empty()) {
+                    std::string names;
+                    for (const auto& n : act.missing)
+                        names += (names.empty() ? "" : ", ") + n;
+                    spdlog::warn("cycle {}: no kept-frame answer from {} in time; moving on",
+                                 act.cycle, names);
+                }
+                hooks_.on_finished(act.cycle);
+            } else if constexpr (std::is_same_v<T, action::CycleAborted>) {
+                hooks_.on_aborted(act.cycle, act.reason);
+                if (act.stop_timeout) f.timed_out = act.reason;
+            } else {
+                spdlog::info("sweep: resume_after expired, back to the automatic sweep");
+                if (hooks_.on_resumed) hooks_.on_resumed();
+            }
+        },
+        action);
 }
 
 // Runs on the control thread. One timer, re-armed after every event, so the

@@ -12,6 +12,8 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/capture_cycle.hpp"
 #include "core/motor_health.hpp"
@@ -21,9 +23,12 @@ namespace fg {
 class CaptureDriver {
   public:
     struct Hooks {
-        std::function<void(const std::string& line)> send_line;
-        /// Trigger every camera; tag.unix_ms is stamped with the wall clock.
-        std::function<void(const TriggerTag& tag)> trigger_all;
+        /// Returns the error when the line was not sent (the serial port is closed).
+        std::function<std::optional<std::string>(const std::string& line)> send_line;
+        /// Trigger every camera; tag.unix_ms is stamped with the wall clock. Returns the
+        /// cameras that took the trigger: for the kept one, the cycle then waits for
+        /// each camera's answer (on_kept_answered / on_camera_gone).
+        std::function<std::vector<std::string>(const TriggerTag& tag)> trigger_all;
         std::function<void(std::uint64_t cycle)> on_finished;
         std::function<void(std::uint64_t cycle, const std::string& reason)> on_aborted;
         /// resume_after expired: back in sweep mode. May be empty.
@@ -43,6 +48,10 @@ class CaptureDriver {
     void set_mode(ControlMode mode, std::optional<double> target_deg);
     /// One capture cycle now, whatever the mode (the `capture` command).
     void capture_now();
+    /// `camera` delivered its kept frame of `cycle`, or gave it up after its retries.
+    void on_kept_answered(std::uint64_t cycle, const std::string& camera);
+    /// `camera` went offline: the cycle stops waiting for its kept frame.
+    void on_camera_gone(const std::string& camera);
     /// Homing holds capture from true to false (works before start()).
     void set_homing_hold(bool held);
     void set_rehome_on_recovery(bool on) { rehome_on_recovery_ = on; }
@@ -54,7 +63,14 @@ class CaptureDriver {
     std::string hold_reason() const;
 
   private:
+    /// What an action batch leaves for the cycle to hear about once it is carried out.
+    struct Followups {
+        std::optional<std::string> timed_out;    ///< a stop timeout: a motor-health fault
+        std::optional<std::string> send_failed;  ///< a motor command was not sent
+        std::optional<std::pair<std::uint64_t, std::vector<std::string>>> kept;  ///< triggered
+    };
     void execute(const Actions& actions);
+    void apply(const CaptureAction& action, Followups& f);
     void handle(const HealthEvents& events);
     void update_hold();
     void rearm();

@@ -37,6 +37,7 @@ CycleSettings cycle_settings(const Config& c) {
     s.plan = sweep_plan_settings(c);
     s.travel = travel_settings(c);
     s.resume_after = ms_from_s(c.sweep.resume_after_s);
+    s.kept_frame_wait = kept_frame_wait(c.cameras, c.capture.settle_frames);
     return s;
 }
 
@@ -97,13 +98,13 @@ Daemon::Daemon(DaemonOptions options)
     ss.reopen_max = ms_from_s(c.serial.reopen_max_s);
     serial_ = std::make_unique<SerialLink>(
         io_, ss,
-        SerialLink::Handlers{
-            [this](std::string_view l) { on_line(l); },
-            [this](bool open, const std::string& r) { on_serial_state(open, r); }});
-    auto send = [this](const std::string& line) { serial_->send(line); };
+        SerialLink::Handlers{[this](std::string_view l) { on_line(l); },
+                             [this](bool open, const std::string& r) { on_serial_state(open, r); },
+                             [this] { on_overlong_line(); }});
+    auto send = [this](const std::string& line) { return serial_->send(line); };
     capture_ = std::make_unique<CaptureDriver>(
         io_, checked_cycle_settings(c), health_settings(c),
-        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
+        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { return trigger_all(t); },
                              [this](std::uint64_t) { ++counters_.cycles_completed; },
                              [this](std::uint64_t cycle, const std::string& reason) {
                                  ++counters_.cycles_aborted;
@@ -200,6 +201,10 @@ void Daemon::start() {
             },
             [this, name](bool online, const std::string& reason) {
                 boost::asio::post(io_, [=, this] { on_camera_state(name, online, reason); });
+            },
+            [this, name](const TriggerTag& tag, const std::string&) {
+                // A kept frame given up after its retries: the cycle stops waiting for it.
+                boost::asio::post(io_, [=, this] { capture_->on_kept_answered(tag.cycle, name); });
             }});
     }
     arm_status_timer();
@@ -234,26 +239,40 @@ void Daemon::on_line(std::string_view line) {
     capture_->on_telemetry(t);
 }
 
+// Wrong-baud garbage or noise: a line the splitter discarded unread (over 512 bytes).
+void Daemon::on_overlong_line() {
+    ++counters_.telemetry_lines;
+    ++counters_.telemetry_rejected;
+    if (log_limiter_.allow("telemetry", Clock::now())) {
+        spdlog::warn(
+            "serial: telemetry line dropped: longer than 512 bytes, wrong baud rate? (total "
+            "dropped: {})",
+            counters_.telemetry_rejected);
+    }
+}
+
 void Daemon::on_serial_state(bool open, const std::string& reason) {
     serial_open_ = open;
     if (open) {
         spdlog::info("serial: {} open", serial_device_);
     } else {
-        ++counters_.serial_reopens;
         record_error("serial: " + reason);
     }
     publish_status();
 }
 
-void Daemon::trigger_all(const TriggerTag& tag) {
+std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
+    std::vector<std::string> took;
     for (auto& cam : cameras_) {
-        if (cam->online()) cam->trigger(tag);
+        if (cam->online() && cam->trigger(tag)) took.push_back(cam->name());
     }
+    return took;
 }
 
 // Runs on the control thread; the frame was posted from a camera thread.
 void Daemon::on_frame(Frame frame) {
     if (!frame.tag.keep || shutting_down_) return;  // settle frames are dropped here
+    capture_->on_kept_answered(frame.tag.cycle, frame.camera);
     pool_->submit(std::move(frame));
     counters_.frames_dropped = pool_->frames_dropped();
 }
@@ -263,6 +282,7 @@ void Daemon::on_camera_state(const std::string& camera, bool online, const std::
     if (online) {
         spdlog::info("camera {}: online", camera);
     } else {
+        capture_->on_camera_gone(camera);  // its pending kept frame will not come
         record_error("camera " + camera + ": " + reason);
     }
     publish_status();
@@ -365,6 +385,8 @@ StatusReport Daemon::status() const {
     s.counters.events_published = broker_->events_published();
     s.counters.events_dropped = broker_->events_dropped();
     s.counters.commands_refused = commands_->refused();
+    s.counters.serial_reopens = serial_->reopen_count();  // opens after the first, not closes
+    s.counters.serial_commands_dropped = serial_->commands_dropped();
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
     s.broker = broker_->broker_state();
@@ -395,6 +417,8 @@ void Daemon::shutdown() {
     homing_->cancel();
     console_->stop();
     status_timer_.cancel();
+    for (auto& cam : cameras_)  // in parallel: a hung camera does not delay the others
+        cam->request_stop();
     for (auto& cam : cameras_)
         cam->stop();
     const std::size_t discarded = pool_->shutdown();

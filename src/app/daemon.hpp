@@ -65,7 +65,9 @@ class Daemon {
     void begin_capture();
     void on_line(std::string_view line);
     void on_serial_state(bool open, const std::string& reason);
-    void trigger_all(const TriggerTag& tag);
+    void on_overlong_line();
+    /// The names of the cameras that took the trigger.
+    std::vector<std::string> trigger_all(const TriggerTag& tag);
     void on_frame(Frame frame);
     void on_camera_state(const std::string& camera, bool online, const std::string& reason);
     void on_saved(const SavedFrame& saved);
@@ -78,7 +80,8 @@ class Daemon {
     CommandResult run_command(const op::Capture& c);
     CommandResult run_command(const op::Init& c);
     CommandResult run_command(const op::Raw& c);
-    void run_homing();
+    /// The error when homing cannot start (the serial port is closed).
+    std::optional<std::string> run_homing();
     ControlMode wanted_mode() const;
     void on_resumed_sweep();
     void on_health(const HealthEvent& e);

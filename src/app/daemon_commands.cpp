@@ -71,7 +71,7 @@ CommandResult Daemon::run_command(const op::Capture&) {
 
 CommandResult Daemon::run_command(const op::Init&) {
     if (paused_for_homing_) return CommandResult::failure("homing is already running");
-    run_homing();
+    if (auto error = run_homing()) return CommandResult::failure("homing failed: " + *error);
     return CommandResult::success();
 }
 
@@ -79,7 +79,7 @@ CommandResult Daemon::run_command(const op::Raw& c) {
     try {
         const std::string line = encode_command(cmd::Raw{c.line});
         spdlog::info("raw command to the motor controller: '{}'", line);
-        serial_->send(line);
+        if (auto error = serial_->send(line)) return CommandResult::failure(*error);
     } catch (const std::invalid_argument& e) {
         return CommandResult::failure(e.what());
     }
@@ -88,16 +88,18 @@ CommandResult Daemon::run_command(const op::Raw& c) {
 
 // No capture while the endstops are being found: the capture driver holds the
 // cycle (mode and sweep plan kept) and releases it when homing ends.
-void Daemon::run_homing() {
-    if (homing_->active()) return;
+std::optional<std::string> Daemon::run_homing() {
+    if (homing_->active()) return std::nullopt;
     paused_for_homing_ = true;
     capture_->set_homing_hold(true);
-    homing_->start([this] {
+    auto error = homing_->start([this](const std::string& failure) {
         paused_for_homing_ = false;
         capture_->set_homing_hold(false);
+        if (!failure.empty()) record_error("homing: " + failure);
         publish_status();
     });
     publish_status();
+    return error;
 }
 
 }  // namespace fg

@@ -4,21 +4,22 @@
 
 namespace fg {
 
-Homing::Homing(boost::asio::io_context& io, std::chrono::milliseconds wait,
-               std::function<void(const std::string& line)> send_line)
+Homing::Homing(boost::asio::io_context& io, std::chrono::milliseconds wait, SendLine send_line)
     : timer_(io), wait_(wait), send_line_(std::move(send_line)), steps_(homing_sequence()) {
     progress_.steps = static_cast<int>(steps_.size());
 }
 
-void Homing::start(std::function<void()> done) {
-    if (progress_.active) return;
+std::optional<std::string> Homing::start(Done done) {
+    if (progress_.active) return std::nullopt;
     done_ = std::move(done);
     index_ = 0;
     progress_ =
-        HomingProgress{true, "", 0, static_cast<int>(steps_.size()), std::nullopt, "running"};
+        HomingProgress{true, "", 0, static_cast<int>(steps_.size()), std::nullopt, "running", ""};
     spdlog::info("homing: endstop-finding sequence started ({} steps, wait {} s)", steps_.size(),
                  std::chrono::duration<double>(wait_).count());
     next();
+    if (progress_.result == "failed") return progress_.error;
+    return std::nullopt;
 }
 
 void Homing::cancel() {
@@ -37,7 +38,10 @@ void Homing::next() {
         progress_.step = step.line;
         progress_.step_index = static_cast<int>(index_);
         spdlog::info("homing: step {}/{}: sending '{}'", index_, steps_.size(), step.line);
-        send_line_(step.line);
+        if (auto error = send_line_(step.line)) {
+            return finish("step " + std::to_string(index_) + "/" + std::to_string(steps_.size()) +
+                          " failed: " + *error);
+        }
         if (step.wait_after && wait_.count() > 0) {
             spdlog::info("homing: waiting {} s", std::chrono::duration<double>(wait_).count());
             progress_.wait_until = Clock::now() + wait_;
@@ -50,10 +54,20 @@ void Homing::next() {
             return;
         }
     }
+    finish("");
+}
+
+void Homing::finish(const std::string& error) {
     progress_.active = false;
-    progress_.result = "done";
-    spdlog::info("homing: done");
-    if (done_) done_();  // first: it releases capture, so the Status below shows that
+    progress_.wait_until.reset();
+    progress_.result = error.empty() ? "done" : "failed";
+    progress_.error = error;
+    if (error.empty()) {
+        spdlog::info("homing: done");
+    } else {
+        spdlog::warn("homing: {}", error);
+    }
+    if (done_) done_(error);  // first: it releases capture, so the Status below shows that
     if (on_progress_) on_progress_();
 }
 

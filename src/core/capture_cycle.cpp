@@ -2,64 +2,13 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cmath>
-#include <cstdio>
-#include <stdexcept>
+
+#include "core/heading_spread.hpp"
 
 namespace fg {
 namespace {
 
-constexpr Millis kMinStopDelay{100};      // DESIGN.md 2.3: never trigger sooner
 constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
-
-// Offset from `from` to `to` around the circle, in (-180, 180].
-double signed_offset_deg(double from, double to) {
-    double d = std::fmod(to - from, 360.0);
-    if (d > 180.0) d -= 360.0;
-    if (d <= -180.0) d += 360.0;
-    return d;
-}
-
-// Width of the arc, centred on the first heading, that holds every heading. It is
-// never smaller than the true smallest arc, and equals it whenever that arc is
-// under 180 degrees, so "spread <= tolerance" is exact for any sane tolerance.
-double circular_spread_deg(const std::deque<double>& headings) {
-    double lo = 0.0;
-    double hi = 0.0;
-    for (double h : headings) {
-        double d = signed_offset_deg(headings.front(), h);
-        lo = std::min(lo, d);
-        hi = std::max(hi, d);
-    }
-    return hi - lo;
-}
-
-std::string format_deg(double deg) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", deg);
-    return buf;
-}
-
-void require(bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("capture cycle settings: ") + what);
-}
-
-CycleSettings validated(CycleSettings s) {
-    require(s.interval.count() >= 0, "interval must be >= 0 ms (0 = back to back)");
-    require(s.settle_frames >= 0, "settle_frames must be >= 0");
-    require(s.trigger_spacing.count() >= 0, "trigger_spacing must be >= 0 ms");
-    require(s.stationary_is_moving == 0 || s.stationary_is_moving == 1,
-            "stationary_is_moving must be 0 or 1");
-    require(std::isfinite(s.heading_tolerance_deg) && s.heading_tolerance_deg >= 0.0 &&
-                s.heading_tolerance_deg < 180.0,
-            "heading_tolerance_deg must be in [0, 180)");
-    require(s.stable_samples >= 1, "stable_samples must be >= 1");
-    s.stop_delay = std::max(s.stop_delay, kMinStopDelay);
-    require(s.stop_timeout > s.stop_delay,
-            "stop_timeout must be longer than stop_delay (at least 100 ms)");
-    require(s.resume_after.count() >= 0, "resume_after must be >= 0 ms (0 = never)");
-    return s;
-}
 
 double normalized_heading(double deg) {
     return deg >= 360.0 ? deg - 360.0 : deg;
@@ -73,19 +22,8 @@ std::string describe(ControlMode mode, const std::optional<double>& target) {
 
 }  // namespace
 
-const char* to_string(ControlMode mode) {
-    switch (mode) {
-        case ControlMode::Sweep:
-            return "sweep";
-        case ControlMode::Point:
-            return "point";
-        case ControlMode::Pause:
-            return "pause";
-    }
-    return "?";
-}
-
-CaptureCycle::CaptureCycle(CycleSettings settings) : s_(validated(settings)), plan_(s_.plan) {}
+CaptureCycle::CaptureCycle(CycleSettings settings)
+    : s_(validated_cycle_settings(settings)), plan_(s_.plan) {}
 
 Actions CaptureCycle::start(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
     if (started_) return set_mode(mode, target_deg, now);
@@ -123,6 +61,24 @@ Actions CaptureCycle::on_tick(TimePoint now) {
     return out;
 }
 
+// The kept-frame hooks change only what Collecting waits for; advance() decides.
+Actions CaptureCycle::on_kept_triggered(std::uint64_t cycle,
+                                        const std::vector<std::string>& cameras, TimePoint now) {
+    kept_.expect(cycle, cameras);
+    return on_tick(now);
+}
+
+Actions CaptureCycle::on_kept_answered(std::uint64_t cycle, const std::string& camera,
+                                       TimePoint now) {
+    kept_.answered(cycle, camera);
+    return on_tick(now);
+}
+
+Actions CaptureCycle::on_camera_gone(const std::string& camera, TimePoint now) {
+    kept_.gone(camera);
+    return on_tick(now);
+}
+
 Actions CaptureCycle::set_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
     Actions out;
     advance(now, out);  // settle whatever was already due under the old mode
@@ -158,7 +114,8 @@ void CaptureCycle::change_mode(ControlMode mode, std::optional<double> target_de
             run_next_at_once_ = false;  // the new cycle is the one a capture asked for
             break;
         case Phase::Triggering:
-            run_next_at_once_ = run;  // the sequence completes first
+        case Phase::Collecting:
+            run_next_at_once_ = run;  // the sequence and its kept frames complete first
             break;
     }
     advance(now, out);
@@ -169,7 +126,8 @@ Actions CaptureCycle::set_hold(bool held, const std::string& reason, TimePoint n
     advance(now, out);
     if (held == held_) return out;
     held_ = held;
-    if (held && phase_ != Phase::Waiting) {
+    // Collecting: the frames were taken before the hold and the cycle moves nothing.
+    if (held && phase_ != Phase::Waiting && phase_ != Phase::Collecting) {
         abort_cycle("capture held: " + reason, out);
         run_next_at_once_ = false;
         next_start_ = now;  // due at once when released
@@ -227,6 +185,8 @@ std::optional<TimePoint> CaptureCycle::next_deadline() const {
         }
         case Phase::Triggering:
             return resume ? std::min(*resume, next_trigger_at_) : next_trigger_at_;
+        case Phase::Collecting:
+            return resume ? std::min(*resume, kept_.deadline()) : kept_.deadline();
     }
     return std::nullopt;
 }
@@ -251,6 +211,9 @@ void CaptureCycle::advance(TimePoint now, Actions& out) {
                 break;
             case Phase::Triggering:
                 progressed = fire_due_trigger(now, out);
+                break;
+            case Phase::Collecting:
+                progressed = check_collected(now, out);
                 break;
         }
         if (!progressed) return;
@@ -351,14 +314,34 @@ bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
     tag.heading_deg = last_ ? last_->hdg : 0.0;
     out.emplace_back(action::Trigger{tag});
     if (tag.keep) {
-        out.emplace_back(action::CycleFinished{cycle_});
-        end_cycle(now, due_after_capture(now));
+        phase_ = Phase::Collecting;
+        kept_.begin(cycle_, now, s_.kept_frame_wait);
     } else {
         ++next_trigger_index_;
         // From now, not from the planned time: a late timer never squeezes triggers.
         next_trigger_at_ = now + s_.trigger_spacing;
     }
     return true;
+}
+
+// Collecting: the gimbal stays until every kept frame answered or the wait is over.
+bool CaptureCycle::check_collected(TimePoint now, Actions& out) {
+    if (!kept_.done(now)) return false;
+    out.emplace_back(action::CycleFinished{cycle_, kept_.missing()});
+    end_cycle(now, due_after_capture(now));
+    return true;
+}
+
+Actions CaptureCycle::on_send_failed(const std::string& reason, TimePoint now) {
+    Actions out;
+    advance(now, out);
+    if (phase_ != Phase::Stopping) return out;  // nothing of this cycle waits on the move
+    abort_cycle("motor command not sent: " + reason, out);
+    end_cycle(now);
+    // Never at once: the port stays closed for a while, and a retry loop would spin.
+    if (next_start_) next_start_ = std::max(*next_start_, now + kSendRetry);
+    advance(now, out);
+    return out;
 }
 
 void CaptureCycle::abort_cycle(std::string reason, Actions& out, bool stop_timeout) {

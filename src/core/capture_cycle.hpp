@@ -3,9 +3,15 @@
 // telemetry, control changes and the time, and answers with actions for the
 // app to carry out (send a motor command, trigger every camera, report).
 //
-//   Waiting --(interval due)--> Stopping --(stationary)--> Triggering --(last trigger)--> Waiting
-//                                  |  stop_timeout                                       ^
-//                                  +--------------------- aborted ------------------------+
+//   Waiting --(interval due)--> Stopping --(stationary)--> Triggering --(kept trigger)-->
+//      ^                           |  stop_timeout,                                      |
+//      |                           |  command not sent                                   |
+//      +---------- aborted --------+           Collecting --(every kept frame answered, |
+//      +------------------------------------------------- or kept_frame_wait)  <--------+
+//
+// Collecting keeps the gimbal where the kept frames were triggered until every camera
+// that took the kept trigger answered (core/kept_frame_wait.hpp): a camera re-triggering
+// a missing kept frame still shoots the heading its tag names.
 //
 // In sweep mode the SweepPlan says where each cycle stops (`p`, or `kd<h>` of the next
 // configured heading, dwell and captures per heading); on a limited mount a move is sent
@@ -28,7 +34,9 @@
 #include <variant>
 #include <vector>
 
+#include "core/cycle_settings.hpp"
 #include "core/frame.hpp"
+#include "core/kept_frame_wait.hpp"
 #include "core/motor_command.hpp"
 #include "core/sweep_plan.hpp"
 #include "core/sweep_plan_travel.hpp"
@@ -36,25 +44,6 @@
 #include "core/time.hpp"
 
 namespace fg {
-
-enum class ControlMode { Sweep, Point, Pause };
-
-/// "sweep", "point" or "pause": the Status `mode` field.
-const char* to_string(ControlMode mode);
-
-struct CycleSettings {
-    Millis interval{10000};  ///< between cycle starts; 0 = back to back
-    int settle_frames = 3;   ///< triggers dropped before the kept one
-    Millis trigger_spacing{400};
-    int stationary_is_moving = 1;
-    double heading_tolerance_deg = 0.2;
-    int stable_samples = 3;
-    Millis stop_delay{100};  ///< never trigger sooner after the stop request; min 100
-    Millis stop_timeout{30000};
-    SweepPlanSettings plan;  ///< [sweep]: firmware `p`, or a list of headings
-    TravelSettings travel;   ///< [motion] travel: short way, or around the cable stop
-    Millis resume_after{0};  ///< back to the sweep this long after a point; 0 = never
-};
 
 namespace action {
 struct SendCommand {
@@ -66,6 +55,8 @@ struct Trigger {
 };
 struct CycleFinished {
     std::uint64_t cycle;
+    /// Cameras whose kept frame had not answered by kept_frame_wait; empty normally.
+    std::vector<std::string> missing;
 };
 struct CycleAborted {
     std::uint64_t cycle;
@@ -82,7 +73,7 @@ using Actions = std::vector<CaptureAction>;
 
 class CaptureCycle {
   public:
-    enum class Phase { Waiting, Stopping, Triggering };
+    enum class Phase { Waiting, Stopping, Triggering, Collecting };
 
     /// Throws std::invalid_argument naming a setting outside its range (a start-up
     /// error); a stop_delay under 100 ms is raised to 100 ms (DESIGN.md 2.3).
@@ -97,6 +88,18 @@ class CaptureCycle {
     /// with the new mode; mid-trigger: the sequence completes, then the next
     /// cycle starts at once; while waiting: the next cycle starts at once.
     Actions set_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now);
+
+    /// The cameras that took the kept trigger of `cycle` (right after the Trigger action).
+    Actions on_kept_triggered(std::uint64_t cycle, const std::vector<std::string>& cameras,
+                              TimePoint now);
+    /// `camera`'s kept frame of `cycle` arrived, or failed after its retries.
+    Actions on_kept_answered(std::uint64_t cycle, const std::string& camera, TimePoint now);
+    /// `camera` went offline: none of its kept frames will come.
+    Actions on_camera_gone(const std::string& camera, TimePoint now);
+    /// A SendCommand could not be sent (the serial port is closed): a failed move. The
+    /// cycle is aborted and the next one starts no sooner than kSendRetry from now.
+    Actions on_send_failed(const std::string& reason, TimePoint now);
+    static constexpr Millis kSendRetry{1000};
 
     /// When on_tick wants to be called next; nullopt when only events matter.
     std::optional<TimePoint> next_deadline() const;
@@ -134,6 +137,7 @@ class CaptureCycle {
     bool try_start(TimePoint now, Actions& out);
     bool check_stop(TimePoint now, Actions& out);
     bool fire_due_trigger(TimePoint now, Actions& out);
+    bool check_collected(TimePoint now, Actions& out);
     void begin_cycle(TimePoint now, Actions& out);
     void end_cycle(TimePoint now, std::optional<TimePoint> due = std::nullopt);
     TimePoint due_after_capture(TimePoint now);
@@ -164,6 +168,7 @@ class CaptureCycle {
     bool held_ = false;
     std::optional<TimePoint> resume_at_;
     std::optional<TimePoint> arrived_at_;  // first rest at the current plan stop (dwell)
+    KeptFrameWait kept_;                   // Collecting: the kept frames still awaited
 };
 
 }  // namespace fg

@@ -43,6 +43,7 @@ Json counters_json(const Counters& c) {
     j["cycles_aborted"] = c.cycles_aborted;
     j["serial_reopens"] = c.serial_reopens;
     j["commands_refused"] = c.commands_refused;
+    j["serial_commands_dropped"] = c.serial_commands_dropped;
     return j;
 }
 

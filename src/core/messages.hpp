@@ -40,9 +40,10 @@ struct Counters {
     std::uint64_t events_dropped = 0;
     std::uint64_t cycles_completed = 0;
     std::uint64_t cycles_aborted = 0;
-    std::uint64_t serial_reopens = 0;
+    std::uint64_t serial_reopens = 0;  ///< successful serial opens after the first
     std::uint64_t commands_refused =
         0;  ///< Command payloads refused before running (bad, retained)
+    std::uint64_t serial_commands_dropped = 0;  ///< motor commands not sent: port closed
 };
 
 /// One camera's counters as Status reports them (issue 3, docs/cameras.md).
@@ -85,7 +86,7 @@ struct MotionStatus {
     int homing_step_index = 0;  ///< 1-based index of homing_step
     int homing_steps = 0;
     std::optional<UnixMs> homing_wait_until;  ///< the wait's end while waiting
-    std::string homing_result = "never";      ///< "never" | "running" | "done" | "cancelled"
+    std::string homing_result = "never";  ///< "never" | "running" | "done" | "cancelled" | "failed"
     bool position_trusted = true;
     std::vector<std::string> faults;    ///< active: "stall", "deviation", ...
     std::vector<std::string> warnings;  ///< active: "temp_high", ...

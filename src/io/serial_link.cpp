@@ -12,6 +12,7 @@
 #include <cstring>
 #include <deque>
 #include <optional>
+#include <vector>
 
 #include "core/line_splitter.hpp"
 
@@ -54,6 +55,7 @@ struct SerialLink::Impl {
     std::atomic<bool> open{false};
     std::atomic<std::uint64_t> opens{0};
     std::atomic<std::uint64_t> dropped{0};
+    std::atomic<std::uint64_t> overlong{0};
     /// Handlers hold a weak_ptr: a completion queued before destruction finds it expired.
     std::shared_ptr<int> alive = std::make_shared<int>(0);
 };
@@ -73,14 +75,19 @@ void SerialLink::start() {
     impl_->try_open();
 }
 
-void SerialLink::send(std::string line) {
+std::optional<std::string> SerialLink::send(std::string line) {
     Impl& d = *impl_;
     if (!d.open) {
         d.dropped.fetch_add(1);
-        return;
+        std::string why = d.running ? "not open yet" : "stopped";
+        if (d.reported && !d.reported->first && !d.reported->second.empty()) {
+            why = d.reported->second;
+        }
+        return "serial " + d.settings.device + " closed (" + why + "): '" + line + "' not sent";
     }
     d.writes.push_back(std::move(line) + "\n");
     if (!d.writing) d.write_next();
+    return std::nullopt;
 }
 
 void SerialLink::stop() {
@@ -102,8 +109,12 @@ std::uint64_t SerialLink::reopen_count() const {
     return n > 0 ? n - 1 : 0;
 }
 
-std::uint64_t SerialLink::lines_dropped_while_closed() const {
+std::uint64_t SerialLink::commands_dropped() const {
     return impl_->dropped;
+}
+
+std::uint64_t SerialLink::overlong_lines() const {
+    return impl_->overlong;
 }
 
 // --- opening and reopening -------------------------------------------------------------
@@ -197,9 +208,15 @@ void SerialLink::Impl::on_bytes(std::string_view bytes) {
         synced = true;
         bytes.remove_prefix(nl + 1);
     }
-    for (std::string& line : splitter->feed(bytes)) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (!line.empty() && handlers.on_line) handlers.on_line(line);
+    const std::uint64_t overlong_before = splitter->overlong_dropped();
+    const std::vector<std::string> lines = splitter->feed(bytes);  // "\r\n" already stripped
+    for (std::uint64_t n = splitter->overlong_dropped() - overlong_before; n > 0; --n) {
+        overlong.fetch_add(1);
+        if (handlers.on_overlong) handlers.on_overlong();
+        if (!open) return;
+    }
+    for (const std::string& line : lines) {
+        if (handlers.on_line) handlers.on_line(line);  // the splitter skips empty lines
         if (!open) return;
     }
 }

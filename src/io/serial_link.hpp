@@ -13,14 +13,18 @@
 // on_state(false, "read <path>: <errno text>") is called, and the same path is
 // reopened after reopen_min, doubling up to reopen_max while it keeps failing (a
 // steady_timer, never a blocking sleep). A device missing at start() is handled the
-// same way. Lines queued by send() while closed, or not yet written when the port
-// closes, are dropped and counted.
+// same way. send() on a closed port sends nothing and returns the error (the caller
+// decides: homing fails, `raw` says so, the capture cycle aborts); lines queued but
+// not yet written when the port closes are dropped. Both are counted in
+// commands_dropped(). Lines longer than 512 bytes (a wrong baud rate, noise) are
+// discarded and reported through on_overlong.
 
 #include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,6 +44,9 @@ class SerialLink {
         /// open == false carries the reason (ENOENT, EIO, ...); called on every change of
         /// state or reason (not on each failed retry with the same reason).
         std::function<void(bool open, const std::string& reason)> on_state;
+        /// One line discarded for being longer than 512 bytes (core/line_splitter.hpp).
+        /// May be empty.
+        std::function<void()> on_overlong;
     };
 
     SerialLink(boost::asio::io_context& io, SerialSettings settings, Handlers handlers);
@@ -49,14 +56,20 @@ class SerialLink {
 
     /// Open now (or keep retrying with backoff) and start reading.
     void start();
-    /// Queue one line; "\n" is appended. Dropped (and counted) while closed.
-    void send(std::string line);
+    /// Queue one line; "\n" is appended. While the port is closed nothing is queued:
+    /// returns the error ("serial /dev/ttyACM0 closed (<why>): 'kd45' not sent") and
+    /// counts the line. nullopt: queued for writing.
+    [[nodiscard]] std::optional<std::string> send(std::string line);
     void stop();
 
     bool is_open() const;
-    /// Successful opens after the first one.
+    /// Successful opens after the first one (Status serial_reopens).
     std::uint64_t reopen_count() const;
-    std::uint64_t lines_dropped_while_closed() const;
+    /// Lines refused by send() while closed, plus queued lines never written because
+    /// the port closed (Status serial_commands_dropped).
+    std::uint64_t commands_dropped() const;
+    /// Lines discarded for being too long, over every open.
+    std::uint64_t overlong_lines() const;
 
   private:
     struct Impl;

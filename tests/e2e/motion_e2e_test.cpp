@@ -173,5 +173,47 @@ TEST_F(MotionE2E, InjectedStallAndDeviationPauseCaptureAndShowInStatus) {
     EXPECT_NE(daemon_log.find("position trusted again"), std::string::npos);
 }
 
+// Issue 9 items 5, 11 and 14: wrong-baud noise is counted, a Command that needs the
+// serial port while it is closed fails with the reason, and serial_reopens counts
+// reopens (it used to count closes).
+TEST_F(MotionE2E, SerialNoiseClosedPortAndReopenShowInStatusAndAcks) {
+    start_sim();
+    start_daemon("");
+    ASSERT_TRUE(wait_status([](const auto& s) { return s["serial_open"] == true; }, 20s)) << logs();
+    control("garble on");  // 600-byte noise lines instead of telemetry
+    ASSERT_TRUE(
+        wait_status([](const auto& s) { return s["counters"]["telemetry_rejected"] >= 5; }, 20s))
+        << logs();
+    control("garble off");
+
+    sim_.signal(SIGKILL);
+    const auto closed = wait_status([](const auto& s) { return s["serial_open"] == false; }, 20s);
+    ASSERT_TRUE(closed) << logs();
+    EXPECT_EQ((*closed)["counters"]["serial_reopens"], 0) << "a close is not a reopen";
+    probe_.publish(kPrefix + "Command", R"({"cmd":"init","id":"h1"})");
+    const auto ack =
+        probe_.wait_for([](const Received& r) { return r.topic.ends_with("/CommandAck"); }, 20s);
+    ASSERT_TRUE(ack) << logs();
+    const auto a = nlohmann::json::parse(ack->payload);
+    EXPECT_EQ(a["id"], "h1");
+    EXPECT_EQ(a["ok"], false) << ack->payload;
+    EXPECT_NE(a.value("error", "").find("not sent"), std::string::npos) << ack->payload;
+    const auto failed = wait_status(
+        [](const auto& s) {
+            return s["homing"]["result"] == "failed" &&
+                   s["counters"]["serial_commands_dropped"] >= 1 && s["capture_held"] != "homing";
+        },
+        20s);
+    EXPECT_TRUE(failed) << logs();
+
+    start_sim();
+    const auto back = wait_status(
+        [](const auto& s) {
+            return s["serial_open"] == true && s["counters"]["serial_reopens"] == 1;
+        },
+        30s);
+    EXPECT_TRUE(back) << logs();
+}
+
 }  // namespace
 }  // namespace fg::test

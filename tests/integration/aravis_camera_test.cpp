@@ -15,6 +15,7 @@
 #include <deque>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/camera/aravis_debayer.hpp"
 #include "io/jxl_encoder.hpp"
@@ -46,7 +47,8 @@ class Recorder {
                     std::lock_guard l(m_);
                     states_.emplace_back(online, reason);
                     cv_.notify_all();
-                }};
+                },
+                {}};
     }
     std::optional<Frame> next_frame(std::chrono::milliseconds timeout) {
         std::unique_lock l(m_);
@@ -238,6 +240,35 @@ TEST_F(AravisCameraTest, KilledCameraGoesOfflineAndComesBackAfterRestart) {
     auto f = rec.next_frame(5s);
     ASSERT_TRUE(f);
     EXPECT_EQ(f->tag.cycle, 3u);
+    EXPECT_EQ(cam.counters().reopens, 1u);
+    cam.stop();
+}
+
+// Issue 9 item 13: only AravisError was caught; anything else thrown on the camera
+// thread (here by the frame handler) terminated the whole process.
+TEST_F(AravisCameraTest, AnExceptionOnTheCameraThreadMakesItOfflineAndItReopens) {
+    auto cam_proc = fake("127.0.0.5", "FG-THROW");
+    cam_proc.start();
+    // Declared first so it outlives the camera's thread, which calls it until stop().
+    Recorder rec;
+    Camera::Handlers h = rec.handlers();
+    h.on_frame = [record = h.on_frame](Frame f) {
+        if (f.tag.cycle == 1) throw std::runtime_error("handler bug");
+        record(std::move(f));
+    };
+    AravisCamera cam(config_for("SWIR", "127.0.0.5", 64, 48));
+    cam.start(std::move(h));
+    ASSERT_TRUE(rec.wait_state(true, 10s));
+    EXPECT_TRUE(cam.trigger(tag(1, 0, true)));
+    const auto reason = rec.wait_state(false, 10s);
+    ASSERT_TRUE(reason) << "the camera was not reported offline";
+    EXPECT_NE(reason->find("camera SWIR: unexpected error: handler bug"), std::string::npos)
+        << *reason;
+    ASSERT_TRUE(rec.wait_state(true, 10s)) << "not reopened after the exception";
+    EXPECT_TRUE(cam.trigger(tag(2, 0, true)));
+    auto f = rec.next_frame(5s);
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->tag.cycle, 2u);
     EXPECT_EQ(cam.counters().reopens, 1u);
     cam.stop();
 }

@@ -13,8 +13,10 @@
 #include <boost/asio/post.hpp>
 #include <condition_variable>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <variant>
 
@@ -43,6 +45,16 @@ class Recorder {
         states_.emplace_back(open, reason);
         cv_.notify_all();
     }
+    void overlong() {
+        std::lock_guard lk(m_);
+        ++overlong_;
+        cv_.notify_all();
+    }
+    /// Waits until at least n overlong lines were reported; false on timeout.
+    bool wait_overlong(int n) {
+        std::unique_lock lk(m_);
+        return cv_.wait_for(lk, kTimeout, [&] { return overlong_ >= n; });
+    }
     /// Waits until pred(lines, states) holds; false on timeout.
     template <class Pred>
     bool wait(Pred pred, std::chrono::milliseconds timeout = kTimeout) {
@@ -63,6 +75,7 @@ class Recorder {
     std::condition_variable cv_;
     std::vector<std::string> lines_;
     std::vector<std::pair<bool, std::string>> states_;
+    int overlong_ = 0;
 };
 
 using Lines = std::vector<std::string>;
@@ -90,23 +103,37 @@ class LinkFixture : public ::testing::Test {
         link_ = std::make_unique<SerialLink>(
             io_.io(), s,
             SerialLink::Handlers{[this](std::string_view l) { rec_.line(l); },
-                                 [this](bool o, const std::string& r) { rec_.state(o, r); }});
+                                 [this](bool o, const std::string& r) { rec_.state(o, r); },
+                                 [this] { rec_.overlong(); }});
         on_io([this] { link_->start(); });
     }
     /// Runs f on the io thread and waits for it.
     void on_io(std::function<void()> f) { io_.run(std::move(f), kTimeout); }
-    test::Process start_sim(const fs::path& link, const std::string& log_name) {
-        auto p = test::Process::spawn(
-            {test::bin_path("firegimbal-sim"), "--link", link.string(), "--telemetry-hz", "100",
-             "--slew", "360", "--accel", "3600", "--settle-ms", "50"},
-            dir_.path() / log_name);
+    test::Process start_sim(const fs::path& link, const std::string& log_name,
+                            const std::string& control_fifo = {}) {
+        std::vector<std::string> args = {test::bin_path("firegimbal-sim"),
+                                         "--link",
+                                         link.string(),
+                                         "--telemetry-hz",
+                                         "100",
+                                         "--slew",
+                                         "360",
+                                         "--accel",
+                                         "3600",
+                                         "--settle-ms",
+                                         "50"};
+        if (!control_fifo.empty()) args.insert(args.end(), {"--control", control_fifo});
+        auto p = test::Process::spawn(args, dir_.path() / log_name);
+        if (!control_fifo.empty()) {
+            EXPECT_TRUE(test::wait_until([&] { return fs::exists(control_fifo); }, kTimeout));
+        }
         // The link exists once the pty is open: no event to wait on across processes.
         EXPECT_TRUE(test::wait_until([&] { return fs::is_symlink(link); }, kTimeout));
         return p;
     }
     /// Sends kd45; true once telemetry reports the gimbal at 45 degrees.
     bool drive_to_45() {
-        on_io([this] { link_->send("kd45"); });
+        on_io([this] { EXPECT_FALSE(link_->send("kd45")); });
         return rec_.wait([](const Lines& lines, const States&) {
             if (lines.empty()) return false;
             const auto t = parse_telemetry(lines.back());
@@ -187,9 +214,6 @@ TEST_F(LinkFixture, RetriesADeviceMissingAtStartUntilItAppears) {
     EXPECT_NE(missing.second.find(dev.string()), std::string::npos) << missing.second;
     EXPECT_NE(missing.second.find("No such file"), std::string::npos) << missing.second;
 
-    on_io([this] { link_->send("p"); });  // nobody to send to: dropped, counted
-    EXPECT_EQ(link_->lines_dropped_while_closed(), 1u);
-
     auto sim = start_sim(dev, "sim.log");
     ASSERT_TRUE(
         rec_.wait([](const Lines& l, const States& s) { return opens(s) == 1 && l.size() >= 3; }));
@@ -197,6 +221,50 @@ TEST_F(LinkFixture, RetriesADeviceMissingAtStartUntilItAppears) {
         EXPECT_TRUE(parses(line)) << line;
     // Repeated failures with the same reason were reported once, not once per retry.
     EXPECT_EQ(closes(rec_.states()), 1);
+}
+
+// Issue 9 item 5: a command sent while the port is closed used to vanish silently.
+TEST_F(LinkFixture, SendOnAClosedPortIsAnErrorTheCallerSeesAndIsCounted) {
+    const fs::path dev = dir_.path() / "ttyGONE";
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) == 1; }));
+    std::optional<std::string> error;
+    on_io([&] { error = link_->send("kd45"); });
+    ASSERT_TRUE(error.has_value());
+    EXPECT_NE(error->find(dev.string()), std::string::npos) << *error;
+    EXPECT_NE(error->find("No such file"), std::string::npos) << *error;  // why it is closed
+    EXPECT_NE(error->find("'kd45' not sent"), std::string::npos) << *error;
+    on_io([&] { error = link_->send("p"); });
+    EXPECT_TRUE(error.has_value());
+    EXPECT_EQ(link_->commands_dropped(), 2u);
+
+    auto sim = start_sim(dev, "sim.log");  // once open, sends go through again
+    ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return opens(s) == 1; }));
+    on_io([&] { error = link_->send("kd45"); });
+    EXPECT_FALSE(error.has_value()) << *error;
+    EXPECT_EQ(link_->commands_dropped(), 2u);
+}
+
+// Issue 9 item 11: wrong-baud garbage (lines over 512 bytes) was discarded unseen.
+TEST_F(LinkFixture, OverlongLinesAreReportedAndCountedAndGoodLinesFollow) {
+    const fs::path dev = dir_.path() / "ttySIM";
+    const fs::path fifo = dir_.path() / "sim-control";
+    auto sim = start_sim(dev, "sim.log", fifo.string());
+    open_link(dev.string());
+    ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return l.size() >= 3; }));
+    EXPECT_EQ(link_->overlong_lines(), 0u);
+    std::ofstream(fifo) << "garble on\n";
+    ASSERT_TRUE(rec_.wait_overlong(5));
+    EXPECT_GE(link_->overlong_lines(), 5u);
+    std::ofstream(fifo) << "garble off\n";
+    const std::size_t before = rec_.lines().size();
+    ASSERT_TRUE(rec_.wait([&](const Lines& l, const States&) { return l.size() >= before + 3; }));
+    const auto lines = rec_.lines();
+    for (std::size_t i = before; i < lines.size(); ++i) {
+        EXPECT_LE(lines[i].size(), 512u);
+        EXPECT_TRUE(parses(lines[i])) << lines[i];
+    }
+    EXPECT_TRUE(link_->is_open());  // noise is counted, not a reason to close
 }
 
 // /dev/serial/by-id style: the configured path is a stable link to whatever node the

@@ -45,7 +45,8 @@ class Recorder {
                     std::lock_guard lock(m_);
                     states_.push_back({online, reason, std::this_thread::get_id()});
                     cv_.notify_all();
-                }};
+                },
+                {}};
     }
     bool wait_frames(std::size_t n) {
         std::unique_lock lock(m_);

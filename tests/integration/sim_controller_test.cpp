@@ -87,7 +87,7 @@ class SimFixture : public ::testing::Test {
         link_ = std::make_unique<SerialLink>(
             io_.io(), s,
             SerialLink::Handlers{[this](std::string_view l) { rec_.add(rec_.lines, l); },
-                                 [](bool, const std::string&) {}});
+                                 [](bool, const std::string&) {}, {}});
         on_io([this] { link_->start(); });
     }
     void on_io(std::function<void()> f) { io_.run(std::move(f), kTimeout); }
@@ -124,7 +124,7 @@ TEST_P(SimPolarity, Kd90ReachesNinetyAndReportsStationary) {
     make_sim(stationary);
     attach_link();
     ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));
-    on_io([this] { link_->send("kd90"); });
+    on_io([this] { EXPECT_FALSE(link_->send("kd90")); });
     bool saw_stepping = false;
     const bool arrived = rec_.wait([&] {
         for (const auto& line : rec_.lines) {
@@ -148,8 +148,8 @@ TEST_F(SimFixture, UnknownCommandsAreCounted) {
     make_sim(1);
     attach_link();
     on_io([this] {
-        link_->send("zz");
-        link_->send("p");
+        EXPECT_FALSE(link_->send("zz"));
+        EXPECT_FALSE(link_->send("p"));
     });
     ASSERT_TRUE(rec_.wait([&] { return rec_.commands.size() == 2; }));
     EXPECT_EQ(rec_.snapshot(rec_.commands), (std::vector<std::string>{"zz", "p"}));
@@ -256,9 +256,12 @@ TEST_F(SimFixture, HomingSequenceArrivesInOrderWithTheWait) {
     on_io([&] {
         homing = std::make_unique<Homing>(io_.io(), 400ms, [&, this](const std::string& l) {
             sent_at.push_back(Clock::now());  // io thread; read after done
-            link_->send(l);
+            return link_->send(l);
         });
-        homing->start([&] { done.set_value(); });
+        EXPECT_FALSE(homing->start([&](const std::string& error) {
+            EXPECT_EQ(error, "");
+            done.set_value();
+        }));
         EXPECT_TRUE(homing->active());
         EXPECT_EQ(homing->progress().step, "q");  // r, e, q sent; now waiting
         EXPECT_TRUE(homing->progress().wait_until.has_value());
@@ -293,7 +296,7 @@ TEST_F(SimFixture, InjectedFaultsShowInTheTelemetry) {
     auto last = [&] { return parsed(rec_.snapshot(rec_.lines).back()); };
     on_io([&] {
         EXPECT_FALSE(sim_->control("stall on"));
-        link_->send("kd90");
+        EXPECT_FALSE(link_->send("kd90"));
     });
     const auto n = rec_.snapshot(rec_.lines).size();
     ASSERT_TRUE(rec_.wait([&] { return rec_.lines.size() >= n + 20; }));

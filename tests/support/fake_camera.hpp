@@ -31,6 +31,8 @@ class FakeCamera {
     void start();
     /// SIGKILL and reap: the camera stops answering at once, like a pulled cable.
     void kill();
+    /// Sends `sig` (SIGSTOP: the camera freezes mid-whatever, answering nothing).
+    void signal(int sig) { process_.signal(sig); }
     const std::string& address() const { return address_; }
     const std::string& serial() const { return serial_; }
 

@@ -122,7 +122,8 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
     EXPECT_EQ(keys(j["counters"]),
               (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
                     "frames_failed", "events_published", "events_dropped", "cycles_completed",
-                    "cycles_aborted", "serial_reopens", "commands_refused"}));
+                    "cycles_aborted", "serial_reopens", "commands_refused",
+                    "serial_commands_dropped"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }

@@ -311,5 +311,19 @@ TEST(SimFaults, ControlLinesSetAndClearFaultsAndBadOnesChangeNothing) {
     EXPECT_EQ(f, SimFaults{});
 }
 
+TEST(SimFaults, GarbleSendsOneOverlongNoiseLinePerTelemetryLine) {
+    SimFaults f;
+    EXPECT_FALSE(apply_fault_line("garble on", f));
+    EXPECT_TRUE(f.garbled);
+    const std::string line = garbled_line(7);
+    ASSERT_EQ(line.size(), kGarbledLineBytes + 2);
+    EXPECT_GT(kGarbledLineBytes, 512u);  // the daemon's line limit
+    EXPECT_EQ(line.substr(kGarbledLineBytes), "\r\n");
+    EXPECT_EQ(line.find('\n'), kGarbledLineBytes + 1);  // one line, not several
+    EXPECT_NE(garbled_line(8), line);
+    EXPECT_FALSE(apply_fault_line("garble off", f));
+    EXPECT_EQ(f, SimFaults{});
+}
+
 }  // namespace
 }  // namespace fg

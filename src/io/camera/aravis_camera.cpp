@@ -32,26 +32,32 @@ void AravisCamera::start(Handlers handlers) {
     worker_ = std::jthread([this](std::stop_token stop) { run(std::move(stop)); });
 }
 
-void AravisCamera::trigger(const TriggerTag& tag) {
+bool AravisCamera::trigger(const TriggerTag& tag) {
     {
         std::lock_guard lock(mutex_);
         if (!accepting_ || !online_ || pending_.size() >= kMaxPending) {
             ++dropped_;
-            return;
+            return false;
         }
         pending_.push_back(tag);
     }
     wake_.notify_one();
+    return true;
 }
 
-void AravisCamera::stop() {
+void AravisCamera::request_stop() {
     if (!worker_.joinable()) return;
     {
         std::lock_guard lock(mutex_);
         accepting_ = false;
         pending_.clear();
     }
-    worker_.request_stop();  // wakes the waits through the stop token
+    worker_.request_stop();  // wakes every wait through the stop token
+}
+
+void AravisCamera::stop() {
+    if (!worker_.joinable()) return;
+    request_stop();
     worker_.join();
 }
 
@@ -98,45 +104,62 @@ bool AravisCamera::wait_backoff(std::stop_token& stop, milliseconds delay) {
     return !wake_.wait_for(lock, stop, delay, [] { return false; }) && !stop.stop_requested();
 }
 
-// Camera thread: open, serve, and reopen with backoff until stopped.
+// Camera thread: open, serve, and reopen with backoff until stopped. Nothing escapes
+// it: any exception marks the camera offline and is retried like a failed open.
 void AravisCamera::run(std::stop_token stop) {
     milliseconds backoff = kFirstBackoff;
     const milliseconds cap(static_cast<long>(config_.reopen_max_s * 1000.0));
     bool was_open = false;
     while (!stop.stop_requested()) {
-        std::unique_ptr<AravisSession> session;
-        lost_ = false;
+        Ended end;
         try {
-            session = std::make_unique<AravisSession>(config_, [this] { note_lost(); });
-        } catch (const AravisError& e) {
-            ++open_failures_;
-            if (log_limit_.allow(Clock::now()))
-                spdlog::warn("{} (retrying; {} similar suppressed)", e.what(),
-                             log_limit_.take_suppressed());
-            set_state(false, e.what());
-            // A format or feature the camera lacks will not appear by itself: retry slowly.
-            if (!wait_backoff(stop, e.config_fault() ? cap : backoff)) break;
-            backoff = std::min(cap, backoff * 2);
-            continue;
+            end = open_and_serve(stop, was_open, backoff);
+        } catch (const std::exception& e) {
+            end = {"camera " + config_.name + ": unexpected error: " + e.what(), false, false};
+        } catch (...) {
+            end = {"camera " + config_.name + ": unexpected error (not a std::exception)", false,
+                   false};
         }
-        if (was_open) ++reopens_;
-        was_open = true;
-        backoff = kFirstBackoff;
-        timeouts_in_row_ = 0;
-        spdlog::info("camera {}: {} open, {}x{} {}", config_.name, session->description(),
-                     config_.width, config_.height,
-                     config_.sensor_format.empty()
-                         ? (config_.pixel_format == PixelFormat::Mono8 ? "Mono8" : "RGB8")
-                         : config_.sensor_format);
-        set_state(true, "");
-        const std::string why = serve(*session, stop);
         if (stop.stop_requested()) break;
-        session->mark_lost();
-        session.reset();
-        set_state(false, "camera " + config_.name + " lost: " + why);
+        set_state(false, end.why);
+        if (end.reopen_now) continue;  // it was serving: try again at once
+        if (log_limit_.allow(Clock::now()))
+            spdlog::warn("{} (retrying; {} similar suppressed)", end.why,
+                         log_limit_.take_suppressed());
+        // A format or feature the camera lacks will not appear by itself: retry slowly.
+        if (!wait_backoff(stop, end.config_fault ? cap : backoff)) break;
+        backoff = std::min(cap, backoff * 2);
     }
     online_ = false;
     if (handlers_.on_state) handlers_.on_state(false, "stopped");
+}
+
+// Camera thread: one session from open to loss. Throws whatever serving throws.
+AravisCamera::Ended AravisCamera::open_and_serve(std::stop_token& stop, bool& was_open,
+                                                 milliseconds& backoff) {
+    std::unique_ptr<AravisSession> session;
+    lost_ = false;
+    try {
+        session = std::make_unique<AravisSession>(
+            config_, [this] { note_lost(); }, stop);
+    } catch (const AravisError& e) {
+        ++open_failures_;
+        return {e.what(), false, e.config_fault()};
+    }
+    if (was_open) ++reopens_;
+    was_open = true;
+    backoff = kFirstBackoff;
+    timeouts_in_row_ = 0;
+    spdlog::info("camera {}: {} open, {}x{} {}", config_.name, session->description(),
+                 config_.width, config_.height,
+                 config_.sensor_format.empty()
+                     ? (config_.pixel_format == PixelFormat::Mono8 ? "Mono8" : "RGB8")
+                     : config_.sensor_format);
+    set_state(true, "");
+    const std::string why = serve(*session, stop);
+    // A camera that stopped answering would block each closing control call: skip them.
+    if (!stop.stop_requested() || timeouts_in_row_ > 0) session->mark_lost();
+    return {"camera " + config_.name + " lost: " + why, true, false};
 }
 
 std::string AravisCamera::serve(AravisSession& session, std::stop_token& stop) {
@@ -150,19 +173,22 @@ std::string AravisCamera::serve(AravisSession& session, std::stop_token& stop) {
             tag = pending_.front();
             pending_.pop_front();
         }
-        std::string lost = handle(session, tag);
+        std::string lost = handle(session, tag, stop);
         if (!lost.empty()) return lost;
     }
 }
 
 // Camera thread. Returns a non-empty reason when the camera must be reopened.
-std::string AravisCamera::handle(AravisSession& session, const TriggerTag& tag) {
+std::string AravisCamera::handle(AravisSession& session, const TriggerTag& tag,
+                                 std::stop_token& stop) {
     const int attempts = tag.keep ? 1 + config_.frame_retries : 1;
     const milliseconds timeout(config_.frame_timeout_ms);
     std::string problem;
     for (int attempt = 0; attempt < attempts; ++attempt) {
+        if (stop.stop_requested()) return "stopped";  // each attempt may wait frame_timeout_ms
         if (attempt > 0) ++retries_;
         AravisSession::Grab g = session.grab(tag.keep, timeout);
+        if (stop.stop_requested()) return "stopped";
         if (g.outcome == AravisSession::Outcome::ControlError) return g.problem;
         if (g.outcome == AravisSession::Outcome::Ok) {
             timeouts_in_row_ = 0;
@@ -199,6 +225,7 @@ std::string AravisCamera::handle(AravisSession& session, const TriggerTag& tag) 
                 "camera {}: cycle {} frame not saved after {} attempt(s): {} ({} similar "
                 "suppressed)",
                 config_.name, tag.cycle, attempts, problem, log_limit_.take_suppressed());
+        if (handlers_.on_frame_failed) handlers_.on_frame_failed(tag, problem);
     }
     return {};
 }

@@ -17,7 +17,9 @@
 // are checked and counted but not delivered: their buffer goes straight back
 // to the stream. A camera that is absent, or lost (control-lost, a failed
 // control call, or kLostAfterTimeouts timeouts in a row), is reported
-// offline and reopened with exponential backoff up to reopen_max_s.
+// offline and reopened with exponential backoff up to reopen_max_s. So is one
+// whose thread meets any exception (a handler, an allocation): nothing escapes the
+// camera thread. A kept frame given up is reported through on_frame_failed.
 
 #include <atomic>
 #include <condition_variable>
@@ -51,18 +53,30 @@ class AravisCamera final : public Camera {
     /// Starts the camera thread, which opens the camera (retrying with backoff)
     /// and reports on_state(true, "") once it is configured and streaming.
     void start(Handlers handlers) override;
-    void trigger(const TriggerTag& tag) override;
+    bool trigger(const TriggerTag& tag) override;
     bool online() const override { return online_.load(); }
-    /// Joins the camera thread; may wait for one blocked control call (<= ~3 s).
+    /// Asks the camera thread to stop without waiting (stop several in parallel).
+    void request_stop() override;
+    /// request_stop(), then joins the camera thread: every wait ends at the stop token,
+    /// so this waits for at most the control call in progress and the closing calls
+    /// (each <= ~2.5 s on a camera that stopped answering).
     void stop() override;
     CameraCounters counters() const override;
 
   private:
+    /// How one session ended: why, and whether to reopen at once (it was serving) or
+    /// after the backoff (it did not open).
+    struct Ended {
+        std::string why;
+        bool reopen_now = false;
+        bool config_fault = false;
+    };
     void run(std::stop_token stop);
+    Ended open_and_serve(std::stop_token& stop, bool& was_open, std::chrono::milliseconds& backoff);
     /// Serves triggers until the camera is lost or stop is requested; returns why it ended.
     std::string serve(AravisSession& session, std::stop_token& stop);
-    /// One trigger with its retries; returns a reason when the camera is lost.
-    std::string handle(AravisSession& session, const TriggerTag& tag);
+    /// One trigger with its retries; returns a reason when the camera is lost or stopping.
+    std::string handle(AravisSession& session, const TriggerTag& tag, std::stop_token& stop);
     void set_state(bool online, const std::string& reason);
     bool wait_backoff(std::stop_token& stop, std::chrono::milliseconds delay);
     void note_lost();

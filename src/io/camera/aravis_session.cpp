@@ -65,27 +65,55 @@ void on_control_lost(ArvGvDevice*, gpointer user_data) {
     (*static_cast<std::function<void()>*>(user_data))();
 }
 
+// Aravis's stream thread, after queueing a buffer: wake the camera thread's grab().
+void on_new_buffer(ArvStream*, gpointer user_data) {
+    static_cast<AravisSession*>(user_data)->notify_buffer();
+}
+
 }  // namespace
 
-AravisSession::AravisSession(const CameraConfig& camera, std::function<void()> on_lost)
-    : config_(camera), format_(sensor_format_of(camera)), on_lost_(std::move(on_lost)) {
+AravisSession::AravisSession(const CameraConfig& camera, std::function<void()> on_lost,
+                             std::stop_token stop)
+    : config_(camera),
+      format_(sensor_format_of(camera)),
+      on_lost_(std::move(on_lost)),
+      stop_(std::move(stop)) {
+    check_stop();
     open_device();
     GErrorSlot err;
     arv_camera_stop_acquisition(camera_.get(),
                                 err.out());  // a previous session may have left it on
-    configure_format();
-    configure_region();
-    configure_exposure_gain();
-    configure_transport();
-    start_stream();
+    for (void (AravisSession::*step)() :
+         {&AravisSession::configure_format, &AravisSession::configure_region,
+          &AravisSession::configure_exposure_gain, &AravisSession::configure_transport,
+          &AravisSession::start_stream}) {
+        check_stop();  // each step may block for a control call timeout on a dead camera
+        (this->*step)();
+    }
 }
 
 AravisSession::~AravisSession() {
+    if (stream_) {
+        // Before the stream goes: Aravis warns that a stream finalized while emitting
+        // signals may deadlock. Emission holds the stream's lock, so none is running after.
+        arv_stream_set_emit_signals(stream_.get(), FALSE);
+        if (new_buffer_handler_ != 0)
+            g_signal_handler_disconnect(stream_.get(), new_buffer_handler_);
+    }
     if (lost_handler_ != 0) g_signal_handler_disconnect(device_.get(), lost_handler_);
     if (!lost_ && camera_) {
         GErrorSlot err;
         arv_camera_stop_acquisition(camera_.get(), err.out());
     }
+}
+
+void AravisSession::check_stop() const {
+    if (stop_.stop_requested()) fail("stopped while opening");
+}
+
+void AravisSession::notify_buffer() {
+    { std::lock_guard lock(ready_mutex_); }  // a grab() between its check and its wait sees it
+    ready_.notify_all();
 }
 
 void AravisSession::fail(const std::string& what, bool config_fault) const {
@@ -218,6 +246,9 @@ void AravisSession::start_stream() {
     GErrorSlot err;
     stream_.reset(arv_camera_create_stream(camera_.get(), nullptr, nullptr, err.out()));
     if (!stream_) fail("cannot create the stream: " + err.message());
+    new_buffer_handler_ =
+        g_signal_connect(stream_.get(), "new-buffer", G_CALLBACK(on_new_buffer), this);
+    arv_stream_set_emit_signals(stream_.get(), TRUE);
     for (int i = 0; i < config_.stream_buffers; ++i)
         push_new_buffer();
     arv_camera_start_acquisition(camera_.get(), err.out());
@@ -233,26 +264,39 @@ void AravisSession::push_new_buffer() {
     arv_stream_push_buffer(stream_.get(), b);  // the stream owns the reference now
 }
 
+// The image part of the buffer as the camera laid it out (its rows may be padded).
+ImageRows AravisSession::image_rows(ArvBuffer* b) const {
+    ImageRows r;
+    r.width = static_cast<std::uint32_t>(std::max(0, arv_buffer_get_image_width(b)));
+    r.height = static_cast<std::uint32_t>(std::max(0, arv_buffer_get_image_height(b)));
+    r.bytes_per_pixel = ARV_PIXEL_FORMAT_BIT_PER_PIXEL(arv_buffer_get_image_pixel_format(b)) / 8;
+    gint x_padding = 0;
+    gint y_padding = 0;
+    arv_buffer_get_image_padding(b, &x_padding, &y_padding);
+    r.row_padding = static_cast<std::size_t>(std::max(0, x_padding));
+    return r;
+}
+
 bool AravisSession::check_buffer(ArvBuffer* b, std::string& problem) const {
     const ArvBufferStatus status = arv_buffer_get_status(b);
     if (status != ARV_BUFFER_STATUS_SUCCESS) {
         problem = "frame status " + std::to_string(static_cast<int>(status)) + " (not success)";
         return false;
     }
-    size_t size = 0;
-    arv_buffer_get_data(b, &size);
-    const auto w = static_cast<std::uint32_t>(arv_buffer_get_image_width(b));
-    const auto h = static_cast<std::uint32_t>(arv_buffer_get_image_height(b));
-    const ArvPixelFormat pf = arv_buffer_get_image_pixel_format(b);
-    const std::size_t bpp = ARV_PIXEL_FORMAT_BIT_PER_PIXEL(pf) / 8;
-    if (w != config_.width || h != config_.height || size < std::size_t{w} * h * bpp) {
-        problem = "frame is " + std::to_string(w) + "x" + std::to_string(h) + ", " +
-                  std::to_string(size) + " bytes; expected " + std::to_string(config_.width) + "x" +
-                  std::to_string(config_.height) + ", " + std::to_string(payload_);
+    size_t size = 0;  // the image part only: not the leader, chunks or PayloadSize rounding
+    arv_buffer_get_image_data(b, &size);
+    const ImageRows r = image_rows(b);
+    if (r.width != config_.width || r.height != config_.height || size < image_span_bytes(r)) {
+        problem = "frame is " + std::to_string(r.width) + "x" + std::to_string(r.height) + ", " +
+                  std::to_string(size) + " image bytes (" + std::to_string(r.row_padding) +
+                  " padding per row); expected " + std::to_string(config_.width) + "x" +
+                  std::to_string(config_.height) + ", at least " +
+                  std::to_string(image_span_bytes(r));
         return false;
     }
-    if (pf != pixel_format_) {
-        problem = "frame pixel format " + std::to_string(pf) + " is not " + format_;
+    if (arv_buffer_get_image_pixel_format(b) != pixel_format_) {
+        problem = "frame pixel format " + std::to_string(arv_buffer_get_image_pixel_format(b)) +
+                  " is not " + format_;
         return false;
     }
     return true;
@@ -260,16 +304,39 @@ bool AravisSession::check_buffer(ArvBuffer* b, std::string& problem) const {
 
 void AravisSession::take_pixels(ArvBuffer* b, Grab& g) {
     auto it = storage_.find(b);
+    std::vector<std::uint8_t>& data = it->second;
+    size_t size = 0;
+    const auto* image = static_cast<const std::uint8_t*>(arv_buffer_get_image_data(b, &size));
+    const ImageRows rows = image_rows(b);
+    // The image part moves to the front as packed rows (check_buffer made sure it fits).
+    if (auto problem = pack_image_rows(data, static_cast<std::size_t>(image - data.data()), rows)) {
+        g.outcome = Outcome::Incomplete;
+        g.problem = *problem;
+        arv_stream_push_buffer(stream_.get(), b);
+        return;
+    }
     if (const auto pattern = bayer_pattern(format_)) {
-        debayer_bilinear(it->second.data(), config_.width, config_.height, *pattern, g.pixels);
+        debayer_bilinear(data.data(), config_.width, config_.height, *pattern, g.pixels);
         arv_stream_push_buffer(stream_.get(), b);  // converted: the mosaic buffer is reused
         return;
     }
     // Owned hand-over: the vector leaves with the frame, a fresh buffer replaces it.
-    g.pixels = std::move(it->second);
+    data.resize(rows.packed_bytes());  // the encoder takes exactly width x height x channels
+    g.pixels = std::move(data);
     storage_.erase(it);
     g_object_unref(b);  // preallocated: Aravis does not free the (moved) data
     push_new_buffer();
+}
+
+// Waits for the next filled buffer, woken by the stream thread's new-buffer signal or
+// the stop token (never a sleep): nullptr at the timeout or the stop.
+ArvBuffer* AravisSession::wait_for_buffer(std::chrono::milliseconds timeout) {
+    ArvStream* s = stream_.get();
+    ArvBuffer* b = nullptr;
+    std::unique_lock lock(ready_mutex_);
+    ready_.wait_for(lock, stop_, timeout,
+                    [&] { return (b = arv_stream_try_pop_buffer(s)) != nullptr; });
+    return b;
 }
 
 AravisSession::Grab AravisSession::grab(bool keep, std::chrono::milliseconds timeout) {
@@ -287,10 +354,12 @@ AravisSession::Grab AravisSession::grab(bool keep, std::chrono::milliseconds tim
         g.problem = "software trigger failed: " + err.message();
         return g;
     }
-    ArvBuffer* b = arv_stream_timeout_pop_buffer(s, static_cast<guint64>(timeout.count()) * 1000);
+    ArvBuffer* b = wait_for_buffer(timeout);
     if (b == nullptr) {
         g.outcome = Outcome::Timeout;
-        g.problem = "no frame within " + std::to_string(timeout.count()) + " ms";
+        g.problem = stop_.stop_requested()
+                        ? "stopped"
+                        : "no frame within " + std::to_string(timeout.count()) + " ms";
         return g;
     }
     if (!check_buffer(b, g.problem)) {

@@ -19,15 +19,23 @@ class Camera {
         std::function<void(Frame frame)> on_frame;
         /// online == false carries the reason; called on every change.
         std::function<void(bool online, const std::string& reason)> on_state;
+        /// A kept trigger (tag.keep) whose frame will never come: every retry failed.
+        /// The capture cycle waits for this or the frame before the gimbal moves on.
+        /// May be empty.
+        std::function<void(const TriggerTag& tag, const std::string& problem)> on_frame_failed;
     };
 
     virtual ~Camera() = default;
     virtual const std::string& name() const = 0;
     /// Open the device (or keep retrying in the background) and start delivering frames.
     virtual void start(Handlers handlers) = 0;
-    /// Ask for one frame, tagged so the app knows which trigger it answers.
-    virtual void trigger(const TriggerTag& tag) = 0;
+    /// Ask for one frame, tagged so the app knows which trigger it answers. False when
+    /// the trigger was refused (offline, queue full): no answer will come for it.
+    virtual bool trigger(const TriggerTag& tag) = 0;
     virtual bool online() const = 0;
+    /// Begin stopping without waiting, so several cameras stop in parallel; stop()
+    /// then waits. Backends that stop at once need not override it.
+    virtual void request_stop() {}
     /// Stop delivering; no handler runs after stop() returns.
     virtual void stop() = 0;
     /// Counters for Status (thread-safe; any thread). Backends without any report zeros.

@@ -42,16 +42,17 @@ void SimCamera::start(Handlers handlers) {
     worker_ = std::jthread([this](std::stop_token stop) { run(std::move(stop)); });
 }
 
-void SimCamera::trigger(const TriggerTag& tag) {
+bool SimCamera::trigger(const TriggerTag& tag) {
     {
         std::lock_guard lock(mutex_);
         if (!accepting_ || pending_.size() >= kMaxPending) {
             ++dropped_;
-            return;
+            return false;
         }
         pending_.push_back(tag);
     }
     wake_.notify_one();
+    return true;
 }
 
 void SimCamera::stop() {
@@ -99,6 +100,7 @@ void SimCamera::deliver(const TriggerTag& tag) {
         if (failure_log_.allow(Clock::now()))
             spdlog::warn("sim camera {}: frame for cycle {} failed: {} ({} similar suppressed)",
                          settings_.name, tag.cycle, e.what(), failure_log_.take_suppressed());
+        if (tag.keep && handlers_.on_frame_failed) handlers_.on_frame_failed(tag, e.what());
     }
 }
 

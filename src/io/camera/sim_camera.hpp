@@ -62,7 +62,7 @@ class SimCamera final : public Camera {
     /// Starts the worker, which reports on_state(true, "") from its thread.
     /// Throws std::logic_error when already started (a bug).
     void start(Handlers handlers) override;
-    void trigger(const TriggerTag& tag) override;
+    bool trigger(const TriggerTag& tag) override;
     bool online() const override { return online_.load(); }
     /// Joins the worker (after it reports on_state(false, "stopped")); the
     /// frame being rendered, if any, is still delivered. Idempotent.

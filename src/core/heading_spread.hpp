@@ -1,0 +1,18 @@
+#pragma once
+// Heading arithmetic of the stationary rule (docs/serial-protocol.md "Stationary rule").
+// Pure.
+
+#include <deque>
+#include <string>
+
+namespace fg {
+
+/// Width of the arc, centred on the first heading, that holds every heading (degrees).
+/// Never smaller than the true smallest arc, and equal to it whenever that arc is under
+/// 180 degrees, so "spread <= tolerance" is exact for any sane tolerance. 0 when empty.
+double circular_spread_deg(const std::deque<double>& headings);
+
+/// "123.40": a heading for log lines and reasons.
+std::string format_deg(double deg);
+
+}  // namespace fg
