@@ -87,7 +87,8 @@ class SimFixture : public ::testing::Test {
         link_ = std::make_unique<SerialLink>(
             io_.io(), s,
             SerialLink::Handlers{[this](std::string_view l) { rec_.add(rec_.lines, l); },
-                                 [](bool, const std::string&) {}, {}});
+                                 [](bool, const std::string&) {},
+                                 {}});
         on_io([this] { link_->start(); });
     }
     void on_io(std::function<void()> f) { io_.run(std::move(f), kTimeout); }
