@@ -157,8 +157,9 @@ AravisCamera::Ended AravisCamera::open_and_serve(std::stop_token& stop, bool& wa
                      : config_.sensor_format);
     set_state(true, "");
     const std::string why = serve(*session, stop);
-    // A camera that stopped answering would block each closing control call: skip them.
-    if (!stop.stop_requested() || timeouts_in_row_ > 0) session->mark_lost();
+    // Lost: the closing control calls would block. Stopping: skip them too, so a camera
+    // frozen a moment ago cannot hold up the exit (the next open stops acquisition anyway).
+    session->mark_lost();
     return {"camera " + config_.name + " lost: " + why, true, false};
 }
 
