@@ -10,7 +10,6 @@
 #include "app/rendered_scene.hpp"
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
-#include "core/telemetry_codec.hpp"
 #include "fg/version.hpp"
 #include "io/camera/camera_factory.hpp"
 
@@ -221,44 +220,6 @@ void Daemon::begin_capture() {
 ControlMode Daemon::wanted_mode() const {
     if (operator_paused_) return ControlMode::Pause;
     return control_code_ == 1 && !resumed_sweep_ ? ControlMode::Point : ControlMode::Sweep;
-}
-
-void Daemon::on_line(std::string_view line) {
-    ++counters_.telemetry_lines;
-    const TelemetryParse parsed = parse_telemetry(line);
-    if (const auto* bad = std::get_if<TelemetryRejection>(&parsed)) {
-        ++counters_.telemetry_rejected;
-        if (log_limiter_.allow("telemetry", Clock::now())) {
-            spdlog::warn("serial: telemetry line dropped: {} (total dropped: {})", bad->message,
-                         counters_.telemetry_rejected);
-        }
-        return;
-    }
-    const auto& t = std::get<MotorTelemetry>(parsed);
-    telemetry_heading_.store(t.hdg);
-    capture_->on_telemetry(t);
-}
-
-// Wrong-baud garbage or noise: a line the splitter discarded unread (over 512 bytes).
-void Daemon::on_overlong_line() {
-    ++counters_.telemetry_lines;
-    ++counters_.telemetry_rejected;
-    if (log_limiter_.allow("telemetry", Clock::now())) {
-        spdlog::warn(
-            "serial: telemetry line dropped: longer than 512 bytes, wrong baud rate? (total "
-            "dropped: {})",
-            counters_.telemetry_rejected);
-    }
-}
-
-void Daemon::on_serial_state(bool open, const std::string& reason) {
-    serial_open_ = open;
-    if (open) {
-        spdlog::info("serial: {} open", serial_device_);
-    } else {
-        record_error("serial: " + reason);
-    }
-    publish_status();
 }
 
 std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
