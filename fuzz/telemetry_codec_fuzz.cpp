@@ -71,7 +71,7 @@ void check_line(std::string_view line) {
           "flag other than 0/1", line);
     check(std::isfinite(t.hdg) && std::isfinite(t.humid) && std::isfinite(t.temp),
           "non-finite value accepted", line);
-    // The header's ranges: |Xerr| and |Xenc| fit an int32, so MotorHealth's llabs is defined.
+    // The header's ranges: Xerr and Xenc fit an int32, so no |Xerr| can overflow.
     const auto within = [](std::int64_t v, std::int64_t lo, std::int64_t hi) {
         return v >= lo && v <= hi;
     };
