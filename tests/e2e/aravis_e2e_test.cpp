@@ -5,10 +5,12 @@
 // this test creates. Proves: every kept frame of every camera is saved in its
 // own folder and announced; killing one camera marks it offline in Status
 // while the other three keep delivering, and it comes back after a restart
-// without restarting the daemon.
+// without restarting the daemon; SIGTERM ends the daemon within 10 s while every
+// camera is frozen or dead at the configured maxima of its timeouts.
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <map>
 
@@ -139,6 +141,33 @@ TEST_F(AravisE2E, FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
     EXPECT_TRUE(daemon.running()) << "the daemon was not restarted";
 
     tower_.stop();
+}
+
+// Issue 9 item 13: stopping ignored the stop token between retries and stopped the
+// cameras one after another, so at the configured maxima SIGTERM could take minutes.
+TEST_F(AravisE2E, SigtermExitsWithinTenSecondsWhileEveryCameraIsFrozenOrDead) {
+    for (const auto& [name, address] : kCameras) {
+        const std::string s = "camera." + name;
+        tower_.config().set(s, "frame_timeout_ms", 60000LL).set(s, "frame_retries", 10LL);
+        tower_.config().set(s, "reopen_max_s", 600LL);
+    }
+    auto& daemon = tower_.start();
+    auto all_online = [](const Json& s) {
+        for (const auto& [name, a] : kCameras)
+            if (!s["cameras_online"][name].get<bool>()) return false;
+        return true;
+    };
+    ASSERT_TRUE(wait_status(all_online, 60s)) << tower_.log();
+    probe_.clear();  // from now on only Status published after the freeze counts
+    for (std::size_t i = 0; i + 1 < fakes_.size(); ++i)
+        fakes_[i].signal(SIGSTOP);  // frozen: every control call and frame now times out
+    fakes_.back().kill();
+    // Wait until the daemon noticed (a camera offline): its threads are now retrying.
+    ASSERT_TRUE(wait_status([&](const Json& s) { return !all_online(s); }, 30s)) << tower_.log();
+    const auto sent = std::chrono::steady_clock::now();
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.wait_exit(10s), 0) << tower_.log();
+    EXPECT_LT(std::chrono::steady_clock::now() - sent, 10s);
 }
 
 }  // namespace

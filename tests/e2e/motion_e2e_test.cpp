@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -178,28 +179,32 @@ TEST_F(MotionE2E, InjectedStallAndDeviationPauseCaptureAndShowInStatus) {
 // reopens (it used to count closes).
 TEST_F(MotionE2E, SerialNoiseClosedPortAndReopenShowInStatusAndAcks) {
     start_sim();
-    start_daemon("");
-    ASSERT_TRUE(wait_status([](const auto& s) { return s["serial_open"] == true; }, 20s)) << logs();
+    start_daemon([](TowerConfig&) {});
+    ASSERT_TRUE(wait_status(
+        probe_, [](const Json& s) { return s["serial_open"] == true; }, 20s))
+        << logs();
     control("garble on");  // 600-byte noise lines instead of telemetry
-    ASSERT_TRUE(
-        wait_status([](const auto& s) { return s["counters"]["telemetry_rejected"] >= 5; }, 20s))
+    ASSERT_TRUE(wait_status(
+        probe_, [](const Json& s) { return s["counters"]["telemetry_rejected"] >= 5; }, 20s))
         << logs();
     control("garble off");
 
     sim_.signal(SIGKILL);
-    const auto closed = wait_status([](const auto& s) { return s["serial_open"] == false; }, 20s);
+    fs::remove(tty());  // the dangling link's pts number may go to another pty at once
+    probe_.clear();
+    const auto closed = wait_status(
+        probe_, [](const Json& s) { return s["serial_open"] == false; }, 20s);
     ASSERT_TRUE(closed) << logs();
     EXPECT_EQ((*closed)["counters"]["serial_reopens"], 0) << "a close is not a reopen";
-    probe_.publish(kPrefix + "Command", R"({"cmd":"init","id":"h1"})");
-    const auto ack =
-        probe_.wait_for([](const Received& r) { return r.topic.ends_with("/CommandAck"); }, 20s);
+    const auto ack = send_command(probe_, R"({"cmd":"init","id":"h1"})");
     ASSERT_TRUE(ack) << logs();
-    const auto a = nlohmann::json::parse(ack->payload);
+    const auto a = Json::parse(ack->payload);
     EXPECT_EQ(a["id"], "h1");
     EXPECT_EQ(a["ok"], false) << ack->payload;
     EXPECT_NE(a.value("error", "").find("not sent"), std::string::npos) << ack->payload;
     const auto failed = wait_status(
-        [](const auto& s) {
+        probe_,
+        [](const Json& s) {
             return s["homing"]["result"] == "failed" &&
                    s["counters"]["serial_commands_dropped"] >= 1 && s["capture_held"] != "homing";
         },
@@ -208,7 +213,8 @@ TEST_F(MotionE2E, SerialNoiseClosedPortAndReopenShowInStatusAndAcks) {
 
     start_sim();
     const auto back = wait_status(
-        [](const auto& s) {
+        probe_,
+        [](const Json& s) {
             return s["serial_open"] == true && s["counters"]["serial_reopens"] == 1;
         },
         30s);
