@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,15 @@ class CaptureDriverTest : public ::testing::Test {
   protected:
     CaptureDriver::Hooks hooks() {
         CaptureDriver::Hooks h;
-        h.send_line = [this](const std::string& line) { sent_.push_back(line); };
-        h.trigger_all = [this](const TriggerTag& tag) { triggers_.push_back(tag); };
+        h.send_line = [this](const std::string& line) -> std::optional<std::string> {
+            sent_.push_back(line);
+            if (port_closed_) return "serial /dev/ttyACM0 closed";
+            return std::nullopt;
+        };
+        h.trigger_all = [this](const TriggerTag& tag) {
+            triggers_.push_back(tag);
+            return std::vector<std::string>{};  // no camera: a kept trigger ends the cycle
+        };
         h.on_finished = [this](std::uint64_t cycle) { finished_.push_back(cycle); };
         h.on_aborted = [this](std::uint64_t, const std::string& reason) {
             aborted_.push_back(reason);
@@ -64,6 +72,7 @@ class CaptureDriverTest : public ::testing::Test {
     std::vector<std::string> aborted_;
     std::vector<std::string> health_;
     int rehomes_ = 0;
+    bool port_closed_ = false;
 };
 
 TEST_F(CaptureDriverTest, ACycleStopsTheGimbalWaitsForStationaryTriggersAndFinishes) {
@@ -80,6 +89,18 @@ TEST_F(CaptureDriverTest, ACycleStopsTheGimbalWaitsForStationaryTriggersAndFinis
     EXPECT_GT(triggers_[0].unix_ms, 1700000000000) << "stamped with the wall clock";
     EXPECT_EQ(finished_, std::vector<std::uint64_t>{1});
     EXPECT_TRUE(aborted_.empty());
+}
+
+// Issue 9 item 5: a move the serial port refused used to leave the cycle waiting for a
+// stop that was never asked for.
+TEST_F(CaptureDriverTest, AMoveTheSerialPortRefusesAbortsTheCycle) {
+    port_closed_ = true;
+    driver_.start(ControlMode::Point, 45.0);
+    ASSERT_EQ(sent_, std::vector<std::string>{"kd45"});
+    ASSERT_EQ(aborted_.size(), 1u);
+    EXPECT_EQ(aborted_[0], "motor command not sent: serial /dev/ttyACM0 closed");
+    EXPECT_EQ(driver_.cycle().phase(), CaptureCycle::Phase::Waiting);
+    EXPECT_TRUE(triggers_.empty());
 }
 
 TEST_F(CaptureDriverTest, TheCaptureCommandRunsAnotherCycleInPause) {
