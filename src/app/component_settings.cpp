@@ -1,6 +1,7 @@
 #include "app/component_settings.hpp"
 
 #include "core/config_check.hpp"
+#include "core/kept_frame_wait.hpp"
 #include "core/messages.hpp"
 #include "core/sweep_plan_config.hpp"
 
@@ -19,6 +20,7 @@ CycleSettings cycle_settings(const Config& c) {
     s.plan = sweep_plan_settings(c);
     s.travel = travel_settings(c);
     s.resume_after = ms_from_seconds(c.sweep.resume_after_s);
+    s.kept_frame_wait = kept_frame_wait(c.cameras, c.capture.settle_frames);
     return s;
 }
 

@@ -7,7 +7,6 @@
 #include "app/startup_reconcile.hpp"
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
-#include "core/telemetry_codec.hpp"
 #include "fg/version.hpp"
 
 namespace fg {
@@ -47,6 +46,10 @@ void Daemon::start() {
             },
             [this, name](bool online, const std::string& reason) {
                 boost::asio::post(io_, [=, this] { on_camera_state(name, online, reason); });
+            },
+            [this, name](const TriggerTag& tag, const std::string&) {
+                // A kept frame given up after its retries: the cycle stops waiting for it.
+                boost::asio::post(io_, [=, this] { capture_->on_kept_answered(tag.cycle, name); });
             }});
     }
     arm_status_timer();
@@ -65,42 +68,18 @@ ControlMode Daemon::wanted_mode() const {
     return control_code_ == 1 && !resumed_sweep_ ? ControlMode::Point : ControlMode::Sweep;
 }
 
-void Daemon::on_line(std::string_view line) {
-    ++counters_.telemetry_lines;
-    const TelemetryParse parsed = parse_telemetry(line);
-    if (const auto* bad = std::get_if<TelemetryRejection>(&parsed)) {
-        ++counters_.telemetry_rejected;
-        if (log_limiter_.allow("telemetry", Clock::now())) {
-            spdlog::warn("serial: telemetry line dropped: {} (total dropped: {})", bad->message,
-                         counters_.telemetry_rejected);
-        }
-        return;
-    }
-    const auto& t = std::get<MotorTelemetry>(parsed);
-    telemetry_heading_.store(t.hdg);
-    capture_->on_telemetry(t);
-}
-
-void Daemon::on_serial_state(bool open, const std::string& reason) {
-    serial_open_ = open;
-    if (open) {
-        spdlog::info("serial: {} open", serial_device_);
-    } else {
-        ++counters_.serial_reopens;
-        record_error("serial: " + reason);
-    }
-    publish_status();
-}
-
-void Daemon::trigger_all(const TriggerTag& tag) {
+std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
+    std::vector<std::string> took;
     for (auto& cam : cameras_) {
-        if (cam->online()) cam->trigger(tag);
+        if (cam->online() && cam->trigger(tag)) took.push_back(cam->name());
     }
+    return took;
 }
 
 // Runs on the control thread; the frame was posted from a camera thread.
 void Daemon::on_frame(Frame frame) {
     if (!frame.tag.keep || shutting_down_) return;  // settle frames are dropped here
+    capture_->on_kept_answered(frame.tag.cycle, frame.camera);
     pool_->submit(std::move(frame));
     counters_.frames_dropped = pool_->frames_dropped();
 }
@@ -110,6 +89,7 @@ void Daemon::on_camera_state(const std::string& camera, bool online, const std::
     if (online) {
         spdlog::info("camera {}: online", camera);
     } else {
+        capture_->on_camera_gone(camera);  // its pending kept frame will not come
         record_error("camera " + camera + ": " + reason);
     }
     publish_status();
@@ -214,6 +194,8 @@ StatusReport Daemon::status() const {
     s.counters.events_dropped = broker_->events_dropped();
     s.counters.commands_refused = commands_->refused();
     s.counters.journal_records_skipped = broker_->journal().recovered().damaged_stretches;
+    s.counters.serial_reopens = serial_->reopen_count();  // opens after the first, not closes
+    s.counters.serial_commands_dropped = serial_->commands_dropped();
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
     s.broker = broker_->broker_state();
@@ -244,6 +226,8 @@ void Daemon::shutdown() {
     homing_->cancel();
     console_->stop();
     status_timer_.cancel();
+    for (auto& cam : cameras_)  // in parallel: a hung camera does not delay the others
+        cam->request_stop();
     for (auto& cam : cameras_)
         cam->stop();
     const std::size_t discarded = pool_->shutdown();

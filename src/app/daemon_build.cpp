@@ -49,17 +49,17 @@ void Daemon::build_serial() {
     serial_device_ = sim_ ? sim_->device_path() : opt_.config.serial.device;
     serial_ = std::make_unique<SerialLink>(
         io_, serial_settings(opt_.config, serial_device_),
-        SerialLink::Handlers{
-            [this](std::string_view l) { on_line(l); },
-            [this](bool open, const std::string& r) { on_serial_state(open, r); }});
+        SerialLink::Handlers{[this](std::string_view l) { on_line(l); },
+                             [this](bool open, const std::string& r) { on_serial_state(open, r); },
+                             [this] { on_overlong_line(); }});
 }
 
 void Daemon::build_capture() {
     const Config& c = opt_.config;
-    auto send = [this](const std::string& line) { serial_->send(line); };
+    auto send = [this](const std::string& line) { return serial_->send(line); };
     capture_ = std::make_unique<CaptureDriver>(
         io_, cycle_settings(c), health_settings(c),
-        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { trigger_all(t); },
+        CaptureDriver::Hooks{send, [this](const TriggerTag& t) { return trigger_all(t); },
                              [this](std::uint64_t) { ++counters_.cycles_completed; },
                              [this](std::uint64_t cycle, const std::string& reason) {
                                  ++counters_.cycles_aborted;

@@ -6,6 +6,7 @@
 
 #include "core/config_keys.hpp"
 #include "core/config_values.hpp"
+#include "core/cycle_settings.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "core/sweep_plan_travel.hpp"
 #include "core/time.hpp"
@@ -67,7 +68,7 @@ void check_cameras(const Config& c, const RunContext& run, Problems& out) {
 // The capture cycle raises stop_delay to its 100 ms floor and needs the stop
 // timeout to be longer, or every cycle would abort before it could trigger.
 void check_timing(const Config& c, Problems& out) {
-    const Millis delay = std::max(Millis(c.motion.stop_delay_ms), Millis(100));
+    const Millis delay = std::max(Millis(c.motion.stop_delay_ms), kMinStopDelay);
     if (ms_from_seconds(c.motion.stop_timeout_s) > delay) return;
     out.push_back({"motion", "stop_timeout_s",
                    "[motion] stop_timeout_s = " + format_number(c.motion.stop_timeout_s) +

@@ -44,6 +44,7 @@ Json counters_json(const Counters& c) {
     j["serial_reopens"] = c.serial_reopens;
     j["commands_refused"] = c.commands_refused;
     j["journal_records_skipped"] = c.journal_records_skipped;
+    j["serial_commands_dropped"] = c.serial_commands_dropped;
     return j;
 }
 
