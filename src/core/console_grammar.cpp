@@ -1,6 +1,7 @@
 #include "core/console_grammar.hpp"
 
 #include <algorithm>
+#include <array>
 #include <boost/spirit/home/x3.hpp>
 #include <cmath>
 #include <cstdio>
@@ -12,14 +13,26 @@ namespace {
 
 namespace x3 = boost::spirit::x3;
 
-enum class Word { Status, Point, Sweep, Pause, Capture, Init, Raw, Help, Quit };
+// A console word: one of the console's own, or a row of the command table.
+enum class Own { Status, Help, Quit };
+struct ConsoleWord {
+    const CommandSpec* command = nullptr;  ///< null: the console's own word `own`
+    Own own = Own::Status;
+};
 
-// The keywords, lower case; matched under x3::no_case.
-struct WordTable : x3::symbols<Word> {
+constexpr std::array<std::pair<const char*, Own>, 3> kOwnWords = {
+    {{"status", Own::Status}, {"help", Own::Help}, {"quit", Own::Quit}}};
+
+// The keywords, lower case; matched under x3::no_case. Operator commands come
+// from the one command table (core/operator_command.hpp), names and aliases.
+struct WordTable : x3::symbols<ConsoleWord> {
     WordTable() {
-        add("status", Word::Status)("point", Word::Point)("sweep", Word::Sweep)(
-            "pause", Word::Pause)("capture", Word::Capture)("init", Word::Init)("raw", Word::Raw)(
-            "help", Word::Help)("quit", Word::Quit);
+        for (const auto& [word, own] : kOwnWords)
+            add(word, ConsoleWord{nullptr, own});
+        for (const CommandSpec& spec : command_table()) {
+            add(std::string(spec.name), ConsoleWord{&spec, {}});
+            if (!spec.alias.empty()) add(std::string(spec.alias), ConsoleWord{&spec, {}});
+        }
     }
 };
 
@@ -28,32 +41,21 @@ const WordTable& word_table() {
     return table;
 }
 
-const char* word_name(Word w) {
-    switch (w) {
-        case Word::Status:
-            return "status";
-        case Word::Point:
-            return "point";
-        case Word::Sweep:
-            return "sweep";
-        case Word::Pause:
-            return "pause";
-        case Word::Capture:
-            return "capture";
-        case Word::Init:
-            return "init";
-        case Word::Raw:
-            return "raw";
-        case Word::Help:
-            return "help";
-        case Word::Quit:
-            return "quit";
+std::string word_name(const ConsoleWord& w) {
+    if (w.command) return std::string(w.command->name);
+    for (const auto& [word, own] : kOwnWords) {
+        if (own == w.own) return word;
     }
     return "?";
 }
 
-constexpr const char* kAllowed =
-    "allowed: status, point HDG, sweep, pause, capture, init, raw CMD, help, quit";
+// "allowed: status, point HDG, sweep, pause, capture, init, raw CMD, help, quit"
+const std::string& allowed_words() {
+    static const std::string text =
+        "allowed: status, " + command_list(false, true) + ", help, quit";
+    return text;
+}
+
 constexpr const char* kHeadingHint =
     "allowed 'point HDG' with HDG a number of degrees in [0, 360), e.g. 'point 200'";
 
@@ -83,7 +85,7 @@ ConsoleError error(std::string message) {
     return ConsoleError{std::move(message)};
 }
 
-ConsoleParse parse_point(Iter it, Iter last) {
+ConsoleParse parse_heading(const CommandSpec& spec, Iter it, Iter last) {
     const std::string_view arg = rest_trimmed(it, last);
     if (arg.empty()) return error("'point' needs a heading: " + std::string(kHeadingHint));
     double heading = 0.0;
@@ -93,50 +95,48 @@ ConsoleParse parse_point(Iter it, Iter last) {
     if (!whole || !std::isfinite(heading)) {
         return error("'point': " + console_quote(arg) + " is not a heading: " + kHeadingHint);
     }
-    return ConsoleCommand{OperatorCommand{op::Point{heading}}};
+    return ConsoleCommand{spec.make(heading, {})};
 }
 
-ConsoleParse parse_raw(Iter it, Iter last) {
+ConsoleParse parse_line(const CommandSpec& spec, Iter it, Iter last) {
     const std::string_view arg = rest_trimmed(it, last);
     if (arg.empty()) {
         return error(
             "'raw' needs the line to send to the motor controller: allowed 'raw CMD', "
             "e.g. 'raw p'");
     }
-    return ConsoleCommand{OperatorCommand{op::Raw{std::string(arg)}}};
+    return ConsoleCommand{spec.make(0.0, arg)};
 }
 
-ConsoleParse no_argument(Word w, Iter it, Iter last, ConsoleCommand command) {
+ConsoleParse no_argument(const ConsoleWord& w, Iter it, Iter last, ConsoleCommand command) {
     const std::string_view arg = rest_trimmed(it, last);
     if (!arg.empty()) {
-        return error(std::string("'") + word_name(w) + "' takes no argument, got " +
-                     console_quote(arg) + ": allowed '" + word_name(w) + "' alone");
+        return error("'" + word_name(w) + "' takes no argument, got " + console_quote(arg) +
+                     ": allowed '" + word_name(w) + "' alone");
     }
     return command;
 }
 
-ConsoleParse parse_arguments(Word w, Iter it, Iter last) {
-    switch (w) {
-        case Word::Point:
-            return parse_point(it, last);
-        case Word::Raw:
-            return parse_raw(it, last);
-        case Word::Status:
+ConsoleParse parse_arguments(const ConsoleWord& w, Iter it, Iter last) {
+    if (const CommandSpec* spec = w.command) {
+        switch (spec->arg) {
+            case CommandArg::Heading:
+                return parse_heading(*spec, it, last);
+            case CommandArg::Line:
+                return parse_line(*spec, it, last);
+            case CommandArg::None:
+                return no_argument(w, it, last, spec->make(0.0, {}));
+        }
+    }
+    switch (w.own) {
+        case Own::Status:
             return no_argument(w, it, last, console::Status{});
-        case Word::Sweep:
-            return no_argument(w, it, last, OperatorCommand{op::Sweep{}});
-        case Word::Pause:
-            return no_argument(w, it, last, OperatorCommand{op::Pause{}});
-        case Word::Capture:
-            return no_argument(w, it, last, OperatorCommand{op::Capture{}});
-        case Word::Init:
-            return no_argument(w, it, last, OperatorCommand{op::Init{}});
-        case Word::Help:
+        case Own::Help:
             return no_argument(w, it, last, console::Help{});
-        case Word::Quit:
+        case Own::Quit:
             return no_argument(w, it, last, console::Quit{});
     }
-    return error(kAllowed);
+    return error(allowed_words());
 }
 
 std::string fixed(double v, int decimals) {
@@ -175,29 +175,31 @@ ConsoleParse parse_console_line(std::string_view line) {
     const Iter last = line.data() + line.size();
     skip_blanks(it, last);
     if (it == last) return ConsoleCommand{console::Empty{}};
-    Word w{};
+    ConsoleWord w{};
     Iter after = it;
     if (!x3::parse(after, last, x3::no_case[word_table()] >> &(blank | x3::eoi), w)) {
         Iter end = it;
         x3::parse(end, last, token);
         const std::string_view word(it, static_cast<std::size_t>(end - it));
-        return error("unknown command " + console_quote(word) + ": " + kAllowed);
+        return error("unknown command " + console_quote(word) + ": " + allowed_words());
     }
     return parse_arguments(w, after, last);
 }
 
 const std::string& console_help() {
-    static const std::string text =
-        "commands (case does not matter):\n"
-        "  status      summary of the tower's Status\n"
-        "  point HDG   point at heading HDG degrees [0, 360) and capture there\n"
-        "  sweep       back to the automatic sweep\n"
-        "  pause       stop capturing; the gimbal stays where it is\n"
-        "  capture     one capture cycle now, whatever the mode\n"
-        "  init        run the endstop-finding (homing) sequence\n"
-        "  raw CMD     send the line CMD to the motor controller (logged)\n"
-        "  help        this list\n"
-        "  quit        shut down as on SIGTERM\n";
+    static const std::string text = [] {
+        std::string t = "commands (case does not matter):\n";
+        const auto row = [&t](const std::string& usage, std::string_view help) {
+            t += "  " + usage + std::string(usage.size() < 12 ? 12 - usage.size() : 1, ' ');
+            t += std::string(help) + "\n";
+        };
+        row("status", "summary of the tower's Status");
+        for (const CommandSpec& spec : command_table())
+            row(spec.usage(), spec.help);
+        row("help", "this list");
+        row("quit", "shut down as on SIGTERM");
+        return t;
+    }();
     return text;
 }
 

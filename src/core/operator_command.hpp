@@ -3,8 +3,22 @@
 // Command topic, the console, the plain ControlCode/TargetHDG topics). Every
 // source turns its input into one of these and hands it to the daemon's one
 // execute(), so the behaviour and the error texts are the same everywhere.
+//
+// The vocabulary is ONE table, command_table() (operator_command.cpp): every
+// parser (the console grammar, the Command JSON, firegimbalctl) looks words up
+// in it, and every help text and "allowed: ..." list is written from it.
+//
+//   name     alias  argument  over MQTT  help
+//   point           HDG       yes        point at heading HDG degrees [0, 360) ...
+//   sweep                     yes        back to the automatic sweep
+//   pause                     yes        stop capturing; the gimbal stays where it is
+//   capture                   yes        one capture cycle now, whatever the mode
+//   init                      yes        run the endstop-finding (homing) sequence
+//   raw             CMD       no         send the line CMD to the motor controller
 
+#include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 
 namespace fg {
@@ -33,7 +47,43 @@ struct CommandResult {
     static CommandResult failure(std::string why) { return {false, std::move(why)}; }
 };
 
+/// What a command word takes after it.
+enum class CommandArg {
+    None,
+    Heading,  ///< a number of degrees ("point HDG", JSON "heading")
+    Line,     ///< the rest of the line, verbatim ("raw CMD"; console only)
+};
+
+/// One row of the vocabulary.
+struct CommandSpec {
+    std::string_view name;   ///< the console word, the JSON "cmd", firegimbalctl's command
+    std::string_view alias;  ///< another accepted spelling; empty: none
+    CommandArg arg;
+    bool over_mqtt;         ///< false: console only (a raw line has no MQTT form)
+    std::string_view help;  ///< one line, for every help text
+    /// The command, given its argument (the heading or the line; the other is ignored).
+    OperatorCommand (*make)(double heading_deg, std::string_view line);
+
+    bool takes_heading() const { return arg == CommandArg::Heading; }
+    /// "point HDG", "raw CMD", "sweep": how help texts and error lists show it.
+    std::string usage() const;
+};
+
+/// Every operator command, in the order help texts list them.
+std::span<const CommandSpec> command_table();
+
+/// The row whose name or alias is `word`; nullptr when none. `ignore_case`: ASCII
+/// letters match either case (the console); the JSON `cmd` is exact.
+const CommandSpec* find_command(std::string_view word, bool ignore_case = false);
+
+/// The row of `command`.
+const CommandSpec& command_spec(const OperatorCommand& command);
+
 /// "point", "sweep", ...: for logs and acknowledgements.
 const char* command_name(const OperatorCommand& c);
+
+/// The commands as a list for an error or help: "point HDG, sweep, ..." (with_args)
+/// or "point, sweep, ..."; mqtt_only leaves out the console-only ones.
+std::string command_list(bool mqtt_only, bool with_args);
 
 }  // namespace fg
