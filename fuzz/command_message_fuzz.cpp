@@ -37,11 +37,11 @@ void check_accepted(const fg::CommandMessage& m, std::string_view payload) {
     if (const auto* p = std::get_if<fg::op::Point>(&m.command)) {
         check(std::isfinite(p->heading_deg), "non-finite heading", payload);
     }
-    const auto again = fg::parse_command(fg::command_json(m.command, m.id));
+    const auto again = fg::parse_command(fg::command_json(m.command, m.id, m.ts));
     const auto* m2 = std::get_if<fg::CommandMessage>(&again);
     check(m2 != nullptr, "command_json output refused", payload);
-    check(m2->id == m.id && m2->command.index() == m.command.index(), "round trip changed it",
-          payload);
+    check(m2->id == m.id && m2->ts == m.ts && m2->command.index() == m.command.index(),
+          "round trip changed it", payload);
     const auto ack = fg::parse_ack(fg::ack_json(m.id, fg::CommandResult::success()));
     check(ack && ack->ok && ack->id == m.id, "ok ack does not round-trip", payload);
 }

@@ -40,7 +40,7 @@ mqtt::connect_options connect_options(const Connection& c, std::chrono::millisec
 }  // namespace
 
 Client::Client(const Connection& c, std::chrono::milliseconds timeout)
-    : uris_(join(c.uris)), timeout_(timeout) {
+    : uris_(join(c.uris)), mqtt_version_(c.mqtt_version), timeout_(timeout) {
     if (c.uris.empty()) throw CtlError(kExUsage, "no broker URI given");
     const std::string id = "firegimbalctl-" + std::to_string(::getpid());
     try {
@@ -86,9 +86,16 @@ void Client::subscribe(const std::string& topic) {
     }
 }
 
-void Client::publish(const std::string& topic, const std::string& payload) {
+void Client::publish(const std::string& topic, const std::string& payload,
+                     std::optional<std::chrono::seconds> expiry) {
+    mqtt::properties props;
+    if (expiry && mqtt_version_ == 5) {
+        props.add(mqtt::property(mqtt::property::MESSAGE_EXPIRY_INTERVAL,
+                                 static_cast<int32_t>(expiry->count())));
+    }
     try {
-        if (!client_->publish(topic, payload, 1, false)->wait_for(timeout_)) {
+        auto msg = mqtt::message::create(topic, payload.data(), payload.size(), 1, false, props);
+        if (!client_->publish(msg)->wait_for(timeout_)) {
             throw CtlError(kExTimeout, "broker did not acknowledge the message to " + topic);
         }
     } catch (const mqtt::exception& e) {

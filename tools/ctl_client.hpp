@@ -38,7 +38,10 @@ class Client {
     Client& operator=(const Client&) = delete;
 
     void subscribe(const std::string& topic);
-    void publish(const std::string& topic, const std::string& payload);
+    /// QoS 1, not retained. `expiry` (MQTT 5 only; ignored on 3.1.1): the broker
+    /// discards the message if it cannot be delivered within it.
+    void publish(const std::string& topic, const std::string& payload,
+                 std::optional<std::chrono::seconds> expiry = std::nullopt);
 
     /// The next message (in arrival order, each handed out once) for which
     /// `pred` holds; messages that fail it are dropped. nullopt on timeout.
@@ -52,6 +55,7 @@ class Client {
 
   private:
     std::string uris_;  // for messages
+    int mqtt_version_;
     std::chrono::milliseconds timeout_;
     std::unique_ptr<mqtt::async_client> client_;
     std::mutex mutex_;

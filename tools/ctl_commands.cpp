@@ -27,12 +27,17 @@ std::string fresh_id() {
            std::to_string(ms) + "-" + std::to_string(rd() % 100000);
 }
 
+// The row of the one command table that ctl_options checked the word against.
 OperatorCommand to_command(const Options& o) {
-    if (o.command == "point") return op::Point{parse_heading_arg(o.args.at(0))};
-    if (o.command == "sweep") return op::Sweep{};
-    if (o.command == "pause") return op::Pause{};
-    if (o.command == "capture") return op::Capture{};
-    return op::Init{};
+    const CommandSpec* spec = find_command(o.command);
+    if (!spec || !spec->over_mqtt) throw CtlError(kExUsage, "unknown command '" + o.command + "'");
+    return spec->make(spec->takes_heading() ? parse_heading_arg(o.args.at(0)) : 0.0, {});
+}
+
+UnixMs unix_now_ms() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
 }
 
 }  // namespace
@@ -54,7 +59,13 @@ int run_command(const Options& o, Client& client) {
     const CommandId id{fresh_id()};
     // Subscribe first: the ack can come back before publish() returns.
     client.subscribe(topic_for(o.tower, "CommandAck"));
-    client.publish(topic_for(o.tower, "Command"), command_json(command, id));
+    // `ts` lets the tower refuse it as expired if the broker delivers it late; on
+    // MQTT 5 the broker itself drops it after the same time.
+    std::optional<std::chrono::seconds> expiry;
+    if (o.command_max_age_s > 0) {
+        expiry = std::chrono::seconds(static_cast<long>(std::ceil(o.command_max_age_s)));
+    }
+    client.publish(topic_for(o.tower, "Command"), command_json(command, id, unix_now_ms()), expiry);
     std::optional<CommandAck> ack;
     const auto matching = [&](const Message& m) {
         ack = parse_ack(m.payload);

@@ -1,6 +1,5 @@
 #include "ctl_options.hpp"
 
-#include <algorithm>
 #include <boost/program_options.hpp>
 #include <fstream>
 #include <iostream>
@@ -8,23 +7,36 @@
 
 #include "core/config.hpp"
 #include "core/config_parser.hpp"
+#include "core/operator_command.hpp"
 
 namespace fg::ctl {
 namespace {
 
 namespace po = boost::program_options;
 
-constexpr const char* kUsage =
-    "firegimbalctl: operate a firegimbal tower over MQTT (docs/firegimbalctl.md)\n\n"
-    "  firegimbalctl [options] point HDG   point at HDG degrees, [0, 360)\n"
-    "  firegimbalctl [options] sweep       resume the automatic sweep\n"
-    "  firegimbalctl [options] pause       stop capturing until point/sweep\n"
-    "  firegimbalctl [options] capture     one capture cycle now\n"
-    "  firegimbalctl [options] init        find the endstops (homing)\n"
-    "  firegimbalctl [options] status [--watch] [--json]\n"
-    "  firegimbalctl [options] events [--json]\n\n"
-    "Commands wait for the tower's CommandAck. Exit: 0 ok, 1 refused by the tower,\n"
-    "64 usage, 69 broker unreachable, 75 no answer in time, 78 bad config file.\n\nOptions";
+// The usage text: the MQTT rows of the one command table, then ctl's own.
+std::string usage() {
+    std::string u =
+        "firegimbalctl: operate a firegimbal tower over MQTT (docs/firegimbalctl.md)\n\n";
+    for (const CommandSpec& spec : command_table()) {
+        if (!spec.over_mqtt) continue;
+        const std::string word = spec.usage();
+        u += "  firegimbalctl [options] " + word +
+             std::string(word.size() < 12 ? 12 - word.size() : 1, ' ') + std::string(spec.help) +
+             "\n";
+    }
+    return u +
+           "  firegimbalctl [options] status [--watch] [--json]\n"
+           "  firegimbalctl [options] events [--json]\n\n"
+           "Commands wait for the tower's CommandAck. Exit: 0 ok, 1 refused by the tower,\n"
+           "64 usage, 69 broker unreachable, 75 no answer in time, 78 bad config file.\n\n"
+           "Options";
+}
+
+// ctl's own commands beside the MQTT rows of the command table.
+bool own_command(const std::string& word) {
+    return word == "status" || word == "events";
+}
 
 std::string read_password(const std::string& path) {
     std::ifstream in(path);
@@ -55,11 +67,12 @@ void apply_config_file(const std::string& path, Options& o, std::string& passwor
     o.connection.key_file = c.mqtt.key_file;
     o.connection.verify_hostname = c.mqtt.verify_hostname;
     o.connection.mqtt_version = c.mqtt.version;
+    o.command_max_age_s = c.mqtt.command_max_age_s;
     password_file = c.mqtt.password_file;
 }
 
 struct Flags {
-    po::options_description visible{kUsage};
+    po::options_description visible{usage()};
     po::options_description all;
     po::positional_options_description positional;
 };
@@ -109,19 +122,17 @@ void apply_flags(const po::variables_map& vm, Options& o, std::string& password_
 }
 
 void check(const Options& o) {
-    static const std::vector<std::string> kCommands = {"point", "sweep",  "pause", "capture",
-                                                       "init",  "status", "events"};
     if (o.command.empty()) throw CtlError(kExUsage, "no command given (try --help)");
-    if (std::find(kCommands.begin(), kCommands.end(), o.command) == kCommands.end()) {
-        throw CtlError(kExUsage, "unknown command '" + o.command +
-                                     "': allowed point HDG, sweep, pause, capture, init, "
-                                     "status, events");
+    const CommandSpec* spec = find_command(o.command);
+    if (!own_command(o.command) && !(spec && spec->over_mqtt)) {
+        throw CtlError(kExUsage, "unknown command '" + o.command + "': allowed " +
+                                     command_list(true, true) + ", status, events");
     }
-    const std::size_t want = o.command == "point" ? 1 : 0;
-    if (o.args.size() != want) {
-        throw CtlError(kExUsage, o.command == "point"
-                                     ? "point takes one heading in degrees, e.g. point 123.4"
-                                     : o.command + " takes no argument");
+    const bool heading = spec && spec->takes_heading();
+    if (o.args.size() != (heading ? 1u : 0u)) {
+        throw CtlError(kExUsage, heading ? o.command + " takes one heading in degrees, e.g. " +
+                                               o.command + " 123.4"
+                                         : o.command + " takes no argument");
     }
     if (!(o.timeout_s > 0.0 && o.timeout_s <= 86400.0)) {
         throw CtlError(kExUsage, "--timeout: allowed seconds in (0, 86400]");

@@ -40,12 +40,15 @@ struct Connection {
 struct Options {
     Connection connection;
     std::string tower = "T01";
-    std::string command;            ///< point, sweep, pause, capture, init, status, events
+    std::string command;            ///< an MQTT row of the command table, status, events
     std::vector<std::string> args;  ///< point's heading
     double timeout_s = 10.0;        ///< for an ack or the first Status
     bool json = false;              ///< status/events: the raw JSON, one line each
     bool watch = false;             ///< status: keep printing every update
     std::optional<long> count;      ///< status --watch / events: stop after this many
+    /// [mqtt] command_max_age_s of the config file: the MQTT 5 message expiry of a
+    /// Command (the tower refuses it as expired after this anyway); 0 = none.
+    double command_max_age_s = 120.0;
 };
 
 /// Parses argv. Returns nullopt after printing --help. Throws CtlError with

@@ -54,9 +54,20 @@ void CaptureDriver::set_homing_hold(bool held) {
     update_hold();
 }
 
+void CaptureDriver::set_daemon_hold(std::string reason) {
+    if (reason == daemon_hold_) return;
+    if (reason.empty()) {
+        spdlog::info("capture: released (was held: {})", daemon_hold_);
+    } else {
+        spdlog::warn("capture: held: {}", reason);
+    }
+    daemon_hold_ = std::move(reason);
+    update_hold();
+}
+
 std::string CaptureDriver::hold_reason() const {
     if (homing_hold_) return "homing";
-    if (health_.position_trusted()) return "";
+    if (health_.position_trusted()) return daemon_hold_;
     std::string r = "fault:";
     for (Fault f : health_.faults())
         r += std::string(r.back() == ':' ? " " : ", ") + to_string(f);

@@ -46,11 +46,15 @@ class CaptureDriver {
     /// Homing holds capture from true to false (works before start()).
     void set_homing_hold(bool held);
     void set_rehome_on_recovery(bool on) { rehome_on_recovery_ = on; }
+    /// A hold the daemon decides ("no camera online"); empty releases it. Works
+    /// before start(). hold_reason() names homing and faults first.
+    void set_daemon_hold(std::string reason);
     void stop();
 
     const CaptureCycle& cycle() const { return cycle_; }
     const MotorHealth& health() const { return health_; }
-    /// Why capture is held: "homing", "fault: stall, deviation"; empty when it is not.
+    /// Why capture is held: "homing", "fault: stall, deviation", the daemon's reason
+    /// ("no camera online"); empty when it is not.
     std::string hold_reason() const;
 
   private:
@@ -67,6 +71,7 @@ class CaptureDriver {
     boost::asio::steady_timer timer_;
     bool running_ = false;
     bool homing_hold_ = false;
+    std::string daemon_hold_;  ///< set_daemon_hold's reason; empty: none
     bool rehome_on_recovery_ = false;
     int depth_ = 0;  // execute() nesting: rearm once, at the outermost
 };

@@ -7,40 +7,74 @@
 
 namespace fg {
 
-CommandHandler::CommandHandler(Hooks hooks)
-    : hooks_(std::move(hooks)), log_limiter_(std::chrono::milliseconds(60000)) {}
+namespace {
+
+UnixMs wall_now_ms() {
+    using namespace std::chrono;
+    return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+CommandHandler::CommandHandler(Hooks hooks, CommandGuardSettings guard)
+    : hooks_(std::move(hooks)), guard_(guard), log_limiter_(std::chrono::milliseconds(60000)) {}
 
 void CommandHandler::on_message(const std::string& payload, bool retained) {
     auto parsed = parse_command(payload);
-    CommandId id;
-    CommandResult result;
     if (auto* bad = std::get_if<CommandRejection>(&parsed)) {
-        id = bad->id;
-        result = CommandResult::failure(bad->error);
-    } else {
-        auto& message = std::get<CommandMessage>(parsed);
-        id = message.id;
-        if (retained) {
-            result = CommandResult::failure(
-                std::string("Command: refused a retained ") + command_name(message.command) +
-                " (a retained message comes back on every reconnect, so one-shot commands are "
-                "never run from one); allowed: publish the Command with retain off, and clear "
-                "the retained one with an empty retained message");
-        } else {
-            result = hooks_.execute(message.command, "mqtt");
-        }
+        log_refusal(bad->id, bad->error, payload);
+        return hooks_.publish_ack(ack_json(bad->id, CommandResult::failure(bad->error)));
     }
-    // Daemon::execute logs what it ran or refused; refusals before it are logged here.
-    const bool before_execute = retained || std::holds_alternative<CommandRejection>(parsed);
-    if (!result.ok && before_execute) {
+    auto& message = std::get<CommandMessage>(parsed);
+    if (retained) {
+        const std::string error =
+            std::string("Command: refused a retained ") + command_name(message.command) +
+            " (a retained message comes back on every reconnect, so one-shot commands are "
+            "never run from one); allowed: publish the Command with retain off, and clear "
+            "the retained one with an empty retained message";
+        log_refusal(message.id, error, payload);
+        return hooks_.publish_ack(ack_json(message.id, CommandResult::failure(error)));
+    }
+    hooks_.publish_ack(answer(message));
+}
+
+std::string CommandHandler::answer(const CommandMessage& message) {
+    const auto now = Clock::now();
+    const UnixMs wall = wall_now_ms();
+    const GuardVerdict verdict = guard_.check(message.id, message.ts, now, wall);
+    if (const auto* repeat = std::get_if<guard::Repeat>(&verdict)) {
+        spdlog::info("mqtt: Command {} ({}) seen before: its first answer sent again, not run",
+                     describe_id(message.id), command_name(message.command));
+        return repeat->ack;
+    }
+    if (const auto* expired = std::get_if<guard::Expired>(&verdict)) {
         ++refused_;
-        if (log_limiter_.allow(Clock::now())) {
-            spdlog::warn("mqtt: Command {} refused: {} (payload \"{}\"; {} similar suppressed)",
-                         describe_id(id), result.error, escape_payload(payload, 64),
-                         log_limiter_.take_suppressed());
+        if (log_limiter_.allow(now)) {
+            spdlog::warn(
+                "mqtt: Command {} ({}) refused: expired (sent at ts {}, {:.1f} s ago; [mqtt] "
+                "command_max_age_s = {:.0f}; {} similar suppressed)",
+                describe_id(message.id), command_name(message.command), *message.ts,
+                std::chrono::duration<double>(expired->age).count(),
+                std::chrono::duration<double>(guard_.settings().max_age).count(),
+                log_limiter_.take_suppressed());
         }
+        return ack_json(message.id, CommandResult::failure("expired"));
     }
-    hooks_.publish_ack(ack_json(id, result));
+    // Daemon::execute logs what it ran or refused.
+    std::string ack = ack_json(message.id, hooks_.execute(message.command, "mqtt"));
+    guard_.remember(message.id, ack, now);
+    return ack;
+}
+
+// Refusals before Daemon::execute are logged here (it logs its own).
+void CommandHandler::log_refusal(const CommandId& id, const std::string& error,
+                                 const std::string& payload) {
+    ++refused_;
+    if (log_limiter_.allow(Clock::now())) {
+        spdlog::warn("mqtt: Command {} refused: {} (payload \"{}\"; {} similar suppressed)",
+                     describe_id(id), error, escape_payload(payload, 64),
+                     log_limiter_.take_suppressed());
+    }
 }
 
 }  // namespace fg

@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "app/rendered_scene.hpp"
-#include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "core/telemetry_codec.hpp"
 #include "fg/version.hpp"
@@ -141,13 +140,15 @@ Daemon::Daemon(DaemonOptions options)
                              [this](bool up, const std::string& reason) { on_broker(up, reason); },
                              [this](const std::string& error) { record_error(error); }},
         paho_link_factory(io_));
-    commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
-        [this](const OperatorCommand& cmd, const std::string& source) {
-            return execute(cmd, source);
-        },
-        [this](const std::string& ack) { broker_->publish_direct("CommandAck", ack, 1, false); }});
-    control_code_ = c.capture.control_code;
-    target_heading_ = c.capture.target_heading;
+    commands_ = std::make_unique<CommandHandler>(
+        CommandHandler::Hooks{[this](const OperatorCommand& cmd, const std::string& source) {
+                                  return execute(cmd, source);
+                              },
+                              [this](const std::string& ack) {
+                                  broker_->publish_direct("CommandAck", ack, 1, false);
+                              }},
+        command_guard_settings(c));
+    control_ = std::make_unique<OperatorControl>(operator_settings(c));
     build_cameras();
     console_ = std::make_unique<Console>(
         io_, stdio_,
@@ -209,13 +210,9 @@ void Daemon::start() {
 }
 
 void Daemon::begin_capture() {
-    capture_->start(wanted_mode(), target_heading_);
+    update_camera_hold();
+    capture_->start(control_->mode(), control_->target());
     publish_status();
-}
-
-ControlMode Daemon::wanted_mode() const {
-    if (operator_paused_) return ControlMode::Pause;
-    return control_code_ == 1 && !resumed_sweep_ ? ControlMode::Point : ControlMode::Sweep;
 }
 
 void Daemon::on_line(std::string_view line) {
@@ -265,6 +262,7 @@ void Daemon::on_camera_state(const std::string& camera, bool online, const std::
     } else {
         record_error("camera " + camera + ": " + reason);
     }
+    update_camera_hold();
     publish_status();
 }
 
@@ -293,44 +291,6 @@ void Daemon::on_encode_failed(const std::string& camera, const std::string& erro
     record_error("camera " + camera + ": frame not saved: " + error);
 }
 
-void Daemon::on_control(const std::string& leaf, const std::string& payload, bool retained) {
-    if (leaf == "Command") return commands_->on_message(payload, retained);
-    if (leaf != "ControlCode" && leaf != "TargetHDG") return;
-    // Desired state: the retained copy redelivered on every reconnect repeats
-    // what was already seen and must not undo a later Command.
-    const auto seen = last_control_payload_.find(leaf);
-    if (retained && seen != last_control_payload_.end() && seen->second == payload) return;
-    last_control_payload_[leaf] = payload;
-    if (leaf == "ControlCode") {
-        const auto parsed = parse_control_code(payload);
-        if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
-        if (std::get<int>(parsed) == control_code_) return;  // retained redelivery: desired state
-        control_code_ = std::get<int>(parsed);
-        operator_paused_ = false;
-        resumed_sweep_ = false;
-    } else if (leaf == "TargetHDG") {
-        const auto parsed = parse_target_heading(payload);
-        if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
-        if (target_heading_ == std::get<double>(parsed)) return;
-        const TravelSettings travel = travel_settings(opt_.config);
-        if (auto why = unreachable_reason(std::get<double>(parsed), travel)) {
-            return record_error("TargetHDG '" + payload + "' refused: " + *why);
-        }
-        target_heading_ = std::get<double>(parsed);
-        resumed_sweep_ = false;
-    } else {
-        return;
-    }
-    spdlog::info("control: {} = {}{}", leaf, payload, retained ? " (retained)" : "");
-    apply_control();
-}
-
-// During homing the mode is applied too: capture is held until the sequence ends.
-void Daemon::apply_control() {
-    capture_->set_mode(wanted_mode(), target_heading_);
-    publish_status();
-}
-
 void Daemon::on_broker(bool connected, const std::string& reason) {
     if (connected) {
         spdlog::info("mqtt: connected");
@@ -351,7 +311,7 @@ StatusReport Daemon::status() const {
     s.tower = opt_.config.tower.name;
     s.version = kVersion;
     const CaptureCycle& cycle = capture_->cycle();
-    s.mode = paused_for_homing_ ? "pause" : to_string(cycle.mode());
+    s.mode = control_->status_mode(cycle.mode());
     s.target_heading = cycle.goal();  // point target, or the headings plan's current stop
     s.telemetry = cycle.last_telemetry();
     s.serial_open = serial_open_;

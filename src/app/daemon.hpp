@@ -28,6 +28,7 @@
 #include "core/config.hpp"
 #include "core/messages.hpp"
 #include "core/operator_command.hpp"
+#include "core/operator_control.hpp"
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
@@ -71,7 +72,8 @@ class Daemon {
     void on_saved(const SavedFrame& saved);
     void on_encode_failed(const std::string& camera, const std::string& error);
     void on_control(const std::string& leaf, const std::string& payload, bool retained);
-    void apply_control();
+    /// Carries out what the operator policy decided.
+    CommandResult apply(const ControlAction& action);
     CommandResult run_command(const op::Point& c);
     CommandResult run_command(const op::Sweep& c);
     CommandResult run_command(const op::Pause& c);
@@ -79,7 +81,7 @@ class Daemon {
     CommandResult run_command(const op::Init& c);
     CommandResult run_command(const op::Raw& c);
     void run_homing();
-    ControlMode wanted_mode() const;
+    void update_camera_hold();
     void on_resumed_sweep();
     void on_health(const HealthEvent& e);
     MotionStatus motion_status() const;
@@ -109,14 +111,8 @@ class Daemon {
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic
     std::unique_ptr<Console> console_;          ///< stdin commands, when stdin is a tty/pipe
 
-    int control_code_ = 0;
-    std::optional<double> target_heading_;
-    // The last ControlCode / TargetHDG payload seen on each topic: a retained
-    // redelivery of it (every reconnect) is the same standing order, not news.
-    std::map<std::string, std::string> last_control_payload_;
-    bool paused_for_homing_ = false;
-    bool operator_paused_ = false;  ///< `pause` until the next point/sweep/ControlCode change
-    bool resumed_sweep_ = false;    ///< resume_after returned a pointed gimbal to the sweep
+    /// The operator's standing orders (mode, target, pause, homing): core policy.
+    std::unique_ptr<OperatorControl> control_;
     bool serial_open_ = false;
     std::string serial_device_;
     Counters counters_;

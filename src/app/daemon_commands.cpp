@@ -1,28 +1,16 @@
-// Daemon::execute: the one place operator commands take effect, whether
-// they come from MQTT or the console. Runs on the control thread.
+// Daemon: operator input (Daemon::execute for MQTT Commands and the console, the
+// plain ControlCode/TargetHDG topics) handed to the core policy (OperatorControl),
+// and what it decides carried out. Runs on the control thread.
 
 #include <spdlog/spdlog.h>
 
-#include <cmath>
+#include <algorithm>
 #include <type_traits>
 
 #include "app/daemon.hpp"
-#include "core/sweep_plan_config.hpp"
-#include "core/sweep_plan_travel.hpp"
+#include "core/control_message.hpp"
 
 namespace fg {
-
-namespace {
-
-CommandResult check_heading(double h) {
-    if (!std::isfinite(h) || h < 0.0 || h >= 360.0) {
-        return CommandResult::failure("heading " + std::to_string(h) +
-                                      ": allowed a number of degrees in [0, 360)");
-    }
-    return CommandResult::success();
-}
-
-}  // namespace
 
 CommandResult Daemon::execute(const OperatorCommand& command, const std::string& source) {
     if (shutting_down_) return CommandResult::failure("the daemon is shutting down");
@@ -36,43 +24,65 @@ CommandResult Daemon::execute(const OperatorCommand& command, const std::string&
     return r;
 }
 
-CommandResult Daemon::run_command(const op::Point& c) {
-    if (auto r = check_heading(c.heading_deg); !r.ok) return r;
-    if (auto why = unreachable_reason(c.heading_deg, travel_settings(opt_.config))) {
-        return CommandResult::failure(*why);
+void Daemon::on_control(const std::string& leaf, const std::string& payload, bool retained) {
+    if (leaf == "Command") return commands_->on_message(payload, retained);
+    ControlAction action;
+    if (leaf == "ControlCode") {
+        action = control_->on_control_code(payload, retained);
+    } else if (leaf == "TargetHDG") {
+        action = control_->on_target_heading(payload, retained);
+    } else {
+        return;
     }
-    control_code_ = 1;
-    target_heading_ = c.heading_deg;
-    operator_paused_ = false;
-    resumed_sweep_ = false;
-    apply_control();
-    return CommandResult::success();
+    if (const auto* refused = std::get_if<control::Refused>(&action)) {
+        return record_error(refused->error);
+    }
+    if (std::holds_alternative<control::Nothing>(action)) return;
+    spdlog::info("control: {} = {}{}", leaf, escape_payload(payload),
+                 retained ? " (retained)" : "");
+    apply(action);
+}
+
+// During homing a mode is applied too: capture is held until the sequence ends.
+CommandResult Daemon::apply(const ControlAction& action) {
+    return std::visit(
+        [this](const auto& a) {
+            using T = std::decay_t<decltype(a)>;
+            if constexpr (std::is_same_v<T, control::Refused>) {
+                return CommandResult::failure(a.error);
+            } else {
+                if constexpr (std::is_same_v<T, control::SetMode>) {
+                    capture_->set_mode(a.mode, a.target);
+                    publish_status();
+                } else if constexpr (std::is_same_v<T, control::CaptureNow>) {
+                    capture_->capture_now();
+                } else if constexpr (std::is_same_v<T, control::StartHoming>) {
+                    run_homing();
+                }
+                return CommandResult::success();
+            }
+        },
+        action);
+}
+
+CommandResult Daemon::run_command(const op::Point& c) {
+    return apply(control_->point(c.heading_deg));
 }
 
 CommandResult Daemon::run_command(const op::Sweep&) {
-    control_code_ = 0;
-    operator_paused_ = false;
-    resumed_sweep_ = false;
-    apply_control();
-    return CommandResult::success();
+    return apply(control_->sweep());
 }
 
 CommandResult Daemon::run_command(const op::Pause&) {
-    operator_paused_ = true;
-    apply_control();
-    return CommandResult::success();
+    return apply(control_->pause());
 }
 
 CommandResult Daemon::run_command(const op::Capture&) {
-    if (paused_for_homing_) return CommandResult::failure("homing in progress: capture after it");
-    capture_->capture_now();
-    return CommandResult::success();
+    return apply(control_->capture());
 }
 
 CommandResult Daemon::run_command(const op::Init&) {
-    if (paused_for_homing_) return CommandResult::failure("homing is already running");
-    run_homing();
-    return CommandResult::success();
+    return apply(control_->init());
 }
 
 CommandResult Daemon::run_command(const op::Raw& c) {
@@ -90,14 +100,22 @@ CommandResult Daemon::run_command(const op::Raw& c) {
 // cycle (mode and sweep plan kept) and releases it when homing ends.
 void Daemon::run_homing() {
     if (homing_->active()) return;
-    paused_for_homing_ = true;
+    control_->homing_started();
     capture_->set_homing_hold(true);
     homing_->start([this] {
-        paused_for_homing_ = false;
+        control_->homing_finished();
         capture_->set_homing_hold(false);
         publish_status();
     });
     publish_status();
+}
+
+// With no camera online a cycle would move the gimbal and capture nothing: hold
+// capture (Status capture_held) until one comes online.
+void Daemon::update_camera_hold() {
+    const bool any = std::any_of(cameras_online_.begin(), cameras_online_.end(),
+                                 [](const auto& cam) { return cam.second; });
+    capture_->set_daemon_hold(any ? "" : "no camera online");
 }
 
 }  // namespace fg

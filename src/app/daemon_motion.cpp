@@ -26,10 +26,9 @@ std::optional<UnixMs> to_unix_ms(const std::optional<TimePoint>& t) {
 }  // namespace
 
 // Capture driver hook: resume_after expired; the pointed mode is over until the
-// next point / ControlCode / TargetHDG (a retained ControlCode 1 redelivered by the
-// broker is the same desired state and does not point again).
+// next point / ControlCode / TargetHDG (core/operator_control.hpp).
 void Daemon::on_resumed_sweep() {
-    resumed_sweep_ = true;
+    control_->resume_due();
     publish_status();
 }
 

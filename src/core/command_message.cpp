@@ -5,13 +5,20 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/control_message.hpp"
+
 namespace fg {
 namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
 
-constexpr const char* kAllowedCmds = "point, sweep, pause, capture, init";
+// "point, sweep, pause, capture, init": the MQTT rows of the one command table.
+const std::string& allowed_cmds() {
+    static const std::string list = command_list(true, false);
+    return list;
+}
+
 constexpr const char* kExample = R"({"cmd":"point","heading":123.4,"id":"a1"})";
 constexpr std::size_t kMaxQuoted = 200;  // longest bit of the payload an error repeats
 
@@ -58,6 +65,12 @@ std::string clipped(std::string s) {
     return s;
 }
 
+// A key or value from the payload, repeated in an error (which is logged and
+// acked): escaped, so a newline or a terminal escape in it cannot forge a log line.
+std::string quoted_input(std::string_view s) {
+    return escape_payload(s, kMaxQuoted);
+}
+
 CommandRejection reject(std::string why, CommandId id = {}) {
     return CommandRejection{std::move(id), "Command: " + std::move(why)};
 }
@@ -87,7 +100,7 @@ std::variant<Json, CommandRejection> parse_json(std::string_view payload) {
     try {
         Json j = Json::parse(payload.begin(), payload.end(), cb);
         if (!duplicate.empty()) {
-            return reject("field \"" + clipped(duplicate) + "\" appears more than once");
+            return reject("field \"" + quoted_input(duplicate) + "\" appears more than once");
         }
         return j;
     } catch (const Json::exception& e) {
@@ -129,36 +142,45 @@ std::optional<std::string> unknown_field(const Json& j, const std::string& cmd,
         std::string list;
         for (const auto& a : allowed)
             list += (list.empty() ? "" : ", ") + a;
-        return "unknown field \"" + clipped(key) + "\" for cmd \"" + cmd +
+        return "unknown field \"" + quoted_input(key) + "\" for cmd \"" + quoted_input(cmd) +
                "\"; allowed fields: " + list;
     }
     return std::nullopt;
 }
 
-std::variant<OperatorCommand, std::string> read_point(const Json& j) {
+// The optional `ts`: when the station sent the Command, Unix milliseconds.
+std::variant<std::optional<UnixMs>, std::string> read_ts(const Json& j) {
+    const auto it = j.find("ts");
+    if (it == j.end() || it->is_null()) return std::optional<UnixMs>{};
+    const bool integer = it->is_number_integer() &&
+                         (!it->is_number_unsigned() ||
+                          it->get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX));
+    if (!integer || it->get<std::int64_t>() < 0) {
+        return "\"ts\" must be the time the Command was sent, an integer of Unix milliseconds "
+               ">= 0, e.g. 1766000000000 (got " +
+               (it->is_number() ? quoted_input(it->dump()) : std::string(it->type_name())) + ")";
+    }
+    return std::optional<UnixMs>{it->get<std::int64_t>()};
+}
+
+// The command named by `cmd` (a row of the one command table), its fields
+// checked (not the heading's range).
+std::variant<OperatorCommand, std::string> read_command(const Json& j, const std::string& cmd) {
+    static const std::set<std::string> kBare = {"cmd", "id", "ts"};
+    static const std::set<std::string> kPoint = {"cmd", "heading", "id", "ts"};
+    const CommandSpec* spec = find_command(cmd);
+    if (!spec || !spec->over_mqtt) {
+        return "unknown cmd \"" + quoted_input(cmd) + "\"; allowed: " + allowed_cmds();
+    }
+    if (auto bad = unknown_field(j, cmd, spec->takes_heading() ? kPoint : kBare)) return *bad;
+    if (!spec->takes_heading()) return spec->make(0.0, {});
     const auto it = j.find("heading");
     const std::string allowed = "a number of degrees in [0, 360), e.g. 123.4";
-    if (it == j.end()) return "point needs \"heading\": " + allowed;
+    if (it == j.end()) return cmd + " needs \"heading\": " + allowed;
     if (!it->is_number()) {
         return "\"heading\" must be " + allowed + " (got " + std::string(it->type_name()) + ")";
     }
-    return OperatorCommand{op::Point{it->get<double>()}};
-}
-
-// The command named by `cmd`, its fields checked (not the heading's range).
-std::variant<OperatorCommand, std::string> read_command(const Json& j, const std::string& cmd) {
-    static const std::set<std::string> kBare = {"cmd", "id"};
-    static const std::set<std::string> kPoint = {"cmd", "heading", "id"};
-    const bool point = cmd == "point";
-    if (!point && cmd != "sweep" && cmd != "pause" && cmd != "capture" && cmd != "init") {
-        return "unknown cmd \"" + clipped(cmd) + "\"; allowed: " + kAllowedCmds;
-    }
-    if (auto bad = unknown_field(j, cmd, point ? kPoint : kBare)) return *bad;
-    if (point) return read_point(j);
-    if (cmd == "sweep") return OperatorCommand{op::Sweep{}};
-    if (cmd == "pause") return OperatorCommand{op::Pause{}};
-    if (cmd == "capture") return OperatorCommand{op::Capture{}};
-    return OperatorCommand{op::Init{}};
+    return spec->make(it->get<double>(), {});
 }
 
 // Checks that need no JSON: size, emptiness, encoding.
@@ -212,16 +234,19 @@ std::variant<CommandMessage, CommandRejection> parse_command(std::string_view pa
     const CommandId& cid = std::get<CommandId>(id);
     const auto cmd = j.find("cmd");
     if (cmd == j.end()) {
-        return reject(std::string("missing field \"cmd\"; allowed: ") + kAllowedCmds, cid);
+        return reject("missing field \"cmd\"; allowed: " + allowed_cmds(), cid);
     }
     if (!cmd->is_string()) {
-        return reject("\"cmd\" must be a string, one of " + std::string(kAllowedCmds) + " (got " +
+        return reject("\"cmd\" must be a string, one of " + allowed_cmds() + " (got " +
                           std::string(cmd->type_name()) + ")",
                       cid);
     }
     auto command = read_command(j, cmd->get<std::string>());
     if (auto* bad = std::get_if<std::string>(&command)) return reject(*bad, cid);
-    return CommandMessage{cid, std::get<OperatorCommand>(std::move(command))};
+    auto ts = read_ts(j);
+    if (auto* bad = std::get_if<std::string>(&ts)) return reject(*bad, cid);
+    return CommandMessage{cid, std::get<OperatorCommand>(std::move(command)),
+                          std::get<std::optional<UnixMs>>(ts)};
 }
 
 std::string ack_json(const CommandId& id, const CommandResult& result) {
@@ -232,14 +257,16 @@ std::string ack_json(const CommandId& id, const CommandResult& result) {
     return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
 }
 
-std::string command_json(const OperatorCommand& command, const CommandId& id) {
-    if (std::holds_alternative<op::Raw>(command)) {
+std::string command_json(const OperatorCommand& command, const CommandId& id,
+                         std::optional<UnixMs> ts) {
+    if (!command_spec(command).over_mqtt) {
         throw std::invalid_argument("a raw motor command cannot be sent as a Command");
     }
     OrderedJson j;
     j["cmd"] = command_name(command);
     if (const auto* p = std::get_if<op::Point>(&command)) j["heading"] = p->heading_deg;
     if (!std::holds_alternative<std::monostate>(id)) j["id"] = id_json(id);
+    if (ts) j["ts"] = *ts;
     return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
 }
 

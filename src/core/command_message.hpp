@@ -3,12 +3,16 @@
 //
 //   Command in   {"cmd":"point","heading":123.4,"id":"a1"}   point at a heading
 //                {"cmd":"sweep"}  {"cmd":"pause"}  {"cmd":"capture"}  {"cmd":"init"}
+//                {"cmd":"sweep","id":"a2","ts":1766000000000}   sent at ts (Unix ms)
 //   CommandAck   {"id":"a1","ok":true}
 //                {"id":"a1","ok":false,"error":"..."}
 //
 // `id` is optional (null is the same as absent): a string of 1 to
 // kMaxCommandIdBytes bytes or an integer, echoed unchanged in the ack (null
-// when absent or itself invalid).
+// when absent or itself invalid). `ts` is optional too (null is the same as
+// absent): when the station sent it, Unix milliseconds; the daemon refuses a
+// Command older than [mqtt] command_max_age_s (core/command_guard.hpp). The
+// commands and their fields come from the one table in core/operator_command.hpp.
 //
 // Strict: a payload is refused, with a message naming what was wrong and what
 // is allowed, when it is over kMaxCommandPayload bytes, empty, not valid UTF-8
@@ -27,6 +31,7 @@
 #include <variant>
 
 #include "core/operator_command.hpp"
+#include "core/time.hpp"
 
 namespace fg {
 
@@ -39,6 +44,7 @@ using CommandId = std::variant<std::monostate, std::int64_t, std::string>;
 struct CommandMessage {
     CommandId id;
     OperatorCommand command;
+    std::optional<UnixMs> ts;  ///< when the station sent it; absent: no age check
 };
 
 struct CommandRejection {
@@ -52,9 +58,10 @@ std::variant<CommandMessage, CommandRejection> parse_command(std::string_view pa
 /// CommandAck payload for `result` (ok, or ok:false with result.error).
 std::string ack_json(const CommandId& id, const CommandResult& result);
 
-/// The Command payload for `command` (firegimbalctl's side). op::Raw has no
-/// MQTT form: std::invalid_argument.
-std::string command_json(const OperatorCommand& command, const CommandId& id);
+/// The Command payload for `command` (firegimbalctl's side), with `ts` when given.
+/// op::Raw has no MQTT form: std::invalid_argument.
+std::string command_json(const OperatorCommand& command, const CommandId& id,
+                         std::optional<UnixMs> ts = std::nullopt);
 
 struct CommandAck {
     CommandId id;

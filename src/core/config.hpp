@@ -143,6 +143,9 @@ struct Config {
         std::string cert_file;         ///< [mqtt] cert_file: PEM client certificate, optional
         std::string key_file;          ///< [mqtt] key_file: PEM client key; empty = in cert_file
         bool verify_hostname = true;   ///< [mqtt] verify_hostname: true|false, true
+        /// [mqtt] command_max_age_s: a Command whose `ts` is older is refused
+        /// ("expired"), [0, 86400], 120; 0 = no age check
+        double command_max_age_s = 120.0;
     } mqtt;
 
     /// The simulated tower (--sim, firegimbal-sim, backend = sim).

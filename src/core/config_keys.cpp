@@ -207,6 +207,9 @@ std::vector<GlobalKey> mqtt_keys() {
             {"mqtt", "verify_hostname", "", "check the broker certificate's name"},
             std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
             FG_CFG(mqtt.verify_hostname), "true"),
+        num_key<Config>({"mqtt", "command_max_age_s", "s",
+                         "a Command whose ts is older is refused as expired; 0 = no age check"},
+                        {0, 86400}, FG_CFG(mqtt.command_max_age_s)),
     };
 }
 

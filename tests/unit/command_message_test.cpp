@@ -105,8 +105,9 @@ TEST(CommandMessage, RefusesInvalidUtf8AndSaysWhere) {
     expect_refused("{\"cmd\":\"\xED\xA0\x80\"}", "not valid UTF-8");       // surrogate
     expect_refused("{\"cmd\":\"\xE2\x82\"}", "not valid UTF-8");           // truncated
     expect_refused("{\"cmd\":\"\xF4\x90\x80\x80\"}", "not valid UTF-8");   // > U+10FFFF
-    // Well-formed multi-byte text is not an encoding error (just an unknown cmd).
-    expect_refused("{\"cmd\":\"caf\xC3\xA9\"}", "unknown cmd \"caf\xC3\xA9\"");
+    // Well-formed multi-byte text is not an encoding error (just an unknown cmd),
+    // repeated escaped like every payload byte outside printable ASCII.
+    expect_refused("{\"cmd\":\"caf\xC3\xA9\"}", "unknown cmd \"caf\\xC3\\xA9\"");
 }
 
 TEST(CommandMessage, RefusesNaNInfinityAndOtherNonJson) {
@@ -159,6 +160,40 @@ TEST(CommandMessage, PointNeedsANumericHeading) {
         400.0);
 }
 
+TEST(CommandMessage, TsIsOptionalUnixMillisecondsOnEveryCommand) {
+    EXPECT_EQ(accepted(R"({"cmd":"sweep"})").ts, std::nullopt);
+    EXPECT_EQ(accepted(R"({"cmd":"sweep","ts":null})").ts, std::nullopt);
+    EXPECT_EQ(accepted(R"({"cmd":"init","ts":1766000000000})").ts, 1766000000000);
+    EXPECT_EQ(accepted(R"({"cmd":"point","heading":1,"ts":0,"id":"a"})").ts, 0);
+}
+
+TEST(CommandMessage, RefusesATsThatIsNotANonNegativeIntegerAndKeepsTheId) {
+    for (const char* bad :
+         {R"({"cmd":"sweep","id":"t","ts":"1766000000000"})",
+          R"({"cmd":"sweep","id":"t","ts":1.5})", R"({"cmd":"sweep","id":"t","ts":-1})",
+          R"({"cmd":"sweep","id":"t","ts":18446744073709551615})"}) {
+        const auto r = refused(bad);
+        EXPECT_NE(r.error.find("\"ts\" must be the time the Command was sent, an integer of "
+                               "Unix milliseconds"),
+                  std::string::npos)
+            << r.error;
+        EXPECT_EQ(r.id, CommandId{"t"s}) << bad;
+    }
+}
+
+TEST(CommandMessage, UnknownKeysAndCmdsAreEscapedInTheErrorSoTheyCannotForgeALogLine) {
+    const auto key = refused("{\"cmd\":\"sweep\",\"x\\n[warn] forged\\u001b[2J\":1}");
+    EXPECT_EQ(key.error.find('\n'), std::string::npos) << key.error;
+    EXPECT_EQ(key.error.find('\x1b'), std::string::npos) << key.error;
+    EXPECT_NE(key.error.find("unknown field \"x\\x0A[warn] forged\\x1B[2J\""), std::string::npos)
+        << key.error;
+    const auto cmd = refused("{\"cmd\":\"re\\rboot\\\"\"}");
+    EXPECT_NE(cmd.error.find("unknown cmd \"re\\x0Dboot\\\"\""), std::string::npos) << cmd.error;
+    const auto dup = refused("{\"a\\n\":1,\"a\\n\":2}");
+    EXPECT_NE(dup.error.find("field \"a\\x0A\" appears more than once"), std::string::npos)
+        << dup.error;
+}
+
 TEST(CommandMessage, QuotesOfThePayloadAreClipped) {
     const std::string key(1000, 'k');
     const auto r = refused(R"({"cmd":"sweep",")" + key + R"(":1})");
@@ -207,6 +242,12 @@ TEST(CommandJson, RoundTripsThroughTheParser) {
         EXPECT_EQ(std::get<std::string>(m.id), "ctl-1");
     }
     EXPECT_THROW(command_json(op::Raw{"p"}, id), std::invalid_argument);
+}
+
+TEST(CommandJson, CarriesTsWhenGiven) {
+    EXPECT_EQ(command_json(op::Sweep{}, CommandId{"a"s}, 1766000000000),
+              R"({"cmd":"sweep","id":"a","ts":1766000000000})");
+    EXPECT_EQ(accepted(command_json(op::Init{}, CommandId{}, 42)).ts, 42);
 }
 
 TEST(CommandJson, DescribesIds) {
