@@ -144,6 +144,8 @@ const std::vector<BadValue> kBadValues = {
     {"mqtt", "version", "4"},
     {"mqtt", "reconnect_min_s", "0.05"},
     {"mqtt", "verify_hostname", "yes"},
+    {"mqtt", "command_max_age_s", "-1"},
+    {"mqtt", "command_max_age_s", "86401"},
     {"motion", "travel", "sideways"},
     {"motion", "limit_min_deg", "360"},
     {"motion", "limit_max_deg", "-1"},
