@@ -9,134 +9,72 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/mqtt_probe.hpp"
-#include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
 namespace {
 
 using namespace std::chrono_literals;
-using Json = nlohmann::json;
-namespace fs = std::filesystem;
 
-const std::string kPrefix = "GGS/FWT/T01/";
-constexpr int kMaxAgeS = 60;
+constexpr long long kMaxAgeS = 60;
 
 std::int64_t unix_ms_now() {
     using namespace std::chrono;
     return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-// One cycle at start, then (interval 1 h) only when control changes.
-std::string replay_config(const fs::path& storage, const std::string& uri, double max_age_s,
-                          double resume_after_s) {
-    std::ostringstream c;
-    c << "[tower]\nname = T01\n"
-      << "[capture]\ninterval_s = 3600\nsettle_frames = 0\ntrigger_spacing_ms = 50\n"
-      << "[sweep]\nresume_after_s = " << resume_after_s << "\n"
-      << "[storage]\nroot = " << storage.string() << "\n"
-      << "[mqtt]\nuri = " << uri << "\nstatus_interval_s = 1\nreconnect_max_s = 1\n"
-      << "command_max_age_s = " << max_age_s << "\n"
-      << "[sim]\nslew_deg_s = 360\naccel_deg_s2 = 1440\nsettle_ms = 50\n"
-      << "[camera.RGB]\nwidth = 160\nheight = 120\n";
-    return c.str();
-}
-
-class CommandReplayE2E : public ::testing::Test {
+class CommandReplayE2E : public TowerTest {
   protected:
+    // One cycle at start, then (interval 1 h) only when control changes.
     void SetUp() override {
-        broker_.start();
-        probe_.connect(broker_.uri());
-        probe_.subscribe(kPrefix + "#");
-        configure(kMaxAgeS, 0);
+        TowerTest::SetUp();
+        tower_.config().set("capture", "interval_s", 3600LL).cameras({"RGB"}, 160, 120);
+        tower_.config().set("mqtt", "command_max_age_s", kMaxAgeS);
     }
 
-    void configure(double max_age_s, double resume_after_s) {
-        write_file(ini(),
-                   replay_config(dir_.path() / "images", broker_.uri(), max_age_s, resume_after_s));
-    }
-    std::string ini() const { return (dir_.path() / "firegimbal.ini").string(); }
+    std::string ini() const { return tower_.config_path().string(); }
+    std::string log() const { return tower_.log(); }
 
     void start_daemon() {
-        probe_.clear();
-        daemon_ = Process::spawn(
-            {bin_path("firegimbal"), "--sim", "-c", ini(), "--log-level", "debug"}, log_path());
-        ASSERT_TRUE(probe_.wait_for(
-            [](const Received& r) {
-                return r.topic == kPrefix + "Availability" && r.payload == "online" && !r.retained;
-            },
-            15s))
-            << log();
+        probe_.clear();  // the next `online` is this start's
+        tower_.start();
+        ASSERT_TRUE(wait_online(probe_, 15s)) << log();
     }
-
-    void stop_daemon() {
-        daemon_.signal(SIGTERM);
-        ASSERT_EQ(daemon_.wait_exit(20s), 0) << log();
-    }
-
-    fs::path log_path() const { return dir_.path() / "firegimbal.log"; }
-    std::string log() const { return read_file(log_path()); }
 
     // The CommandAck carrying `id`, received from now on or already.
     Json ack_for(const Json& id, std::chrono::milliseconds timeout = 10s) {
-        auto ack = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "CommandAck") return false;
-                auto j = Json::parse(r.payload, nullptr, false);
-                return !j.is_discarded() && j.value("id", Json()) == id;
-            },
+        auto ack = wait_json(
+            probe_, "CommandAck", [&](const Json& j) { return j.value("id", Json()) == id; },
             timeout);
-        if (!ack) {
-            ADD_FAILURE() << "no CommandAck for id " << id << "\n" << log();
-            return Json::object();
-        }
-        return Json::parse(ack->payload);
+        if (!ack) ADD_FAILURE() << "no CommandAck for id " << id << "\n" << log();
+        return ack.value_or(Json::object());
     }
 
     Json command(const Json& payload) {
         probe_.clear();
-        probe_.publish(kPrefix + "Command", payload.dump());
+        probe_.publish(topic("Command"), payload.dump());
         return ack_for(payload.at("id"));
-    }
-
-    std::optional<Json> status_where(const std::function<bool(const Json&)>& pred,
-                                     std::chrono::milliseconds timeout = 10s) {
-        auto m = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != kPrefix + "Status") return false;
-                auto j = Json::parse(r.payload, nullptr, false);
-                return !j.is_discarded() && pred(j);
-            },
-            timeout);
-        if (!m) return std::nullopt;
-        return Json::parse(m->payload);
     }
 
     // The tower's state after everything handled so far: the next Status published.
     Json fresh_status() {
         probe_.clear();
-        auto s = status_where([](const Json&) { return true; });
+        auto s = wait_status(probe_, [](const Json&) { return true; });
         if (!s) ADD_FAILURE() << "no Status\n" << log();
         return s.value_or(Json::object());
     }
 
     void expect_mode(const std::string& mode, const Json& target) {
-        EXPECT_TRUE(status_where([&](const Json& j) {
-            return j.at("mode") == mode && j.at("target_heading") == target;
-        })) << "no Status with mode "
-            << mode << ", target " << target << "; now " << fresh_status().dump() << "\n"
+        EXPECT_TRUE(wait_status(probe_,
+                                [&](const Json& j) {
+                                    return j.at("mode") == mode && j.at("target_heading") == target;
+                                }))
+            << "no Status with mode " << mode << ", target " << target << "; now "
+            << fresh_status().dump() << "\n"
             << log();
     }
-
-    TempDir dir_{"fg-e2e-replay"};
-    Mosquitto broker_;
-    MqttProbe probe_;
-    Process daemon_;
 };
 
 TEST_F(CommandReplayE2E, ACommandOlderThanTheMaxAgeIsRefusedAsExpiredAndChangesNothing) {
@@ -156,14 +94,13 @@ TEST_F(CommandReplayE2E, ACommandOlderThanTheMaxAgeIsRefusedAsExpiredAndChangesN
 
 TEST_F(CommandReplayE2E, AStaleCommandQueuedWhileTheTowerWasAwayIsRefusedWhenItReturns) {
     start_daemon();  // the persistent session and its subscription now exist
-    stop_daemon();
+    tower_.stop();
     probe_.clear();
     const std::int64_t now = unix_ms_now();
     probe_.publish(
-        kPrefix + "Command",
+        topic("Command"),
         Json({{"cmd", "init"}, {"id", "q-old"}, {"ts", now - (kMaxAgeS + 1) * 1000}}).dump());
-    probe_.publish(kPrefix + "Command",
-                   Json({{"cmd", "pause"}, {"id", "q-new"}, {"ts", now}}).dump());
+    probe_.publish(topic("Command"), Json({{"cmd", "pause"}, {"id", "q-new"}, {"ts", now}}).dump());
     start_daemon();
     EXPECT_EQ(ack_for("q-old"), Json({{"id", "q-old"}, {"ok", false}, {"error", "expired"}}));
     EXPECT_EQ(ack_for("q-new"), Json({{"id", "q-new"}, {"ok", true}}));
@@ -198,7 +135,7 @@ TEST_F(CommandReplayE2E, FiregimbalctlSendsTsWithEveryCommand) {
         Process::spawn({bin_path("firegimbalctl"), "-c", ini(), "sweep"}, dir_.path() / "ctl.log");
     ASSERT_EQ(ctl.wait_exit(20s), 0) << read_file(dir_.path() / "ctl.log");
     const std::int64_t after = unix_ms_now();
-    auto sent = probe_.wait_for(MqttProbe::on_topic(kPrefix + "Command"), 5s);
+    auto sent = probe_.wait_for(MqttProbe::on_topic(topic("Command")), 5s);
     ASSERT_TRUE(sent);
     const Json j = Json::parse(sent->payload);
     ASSERT_TRUE(j.contains("ts")) << sent->payload;
@@ -207,12 +144,14 @@ TEST_F(CommandReplayE2E, FiregimbalctlSendsTsWithEveryCommand) {
 }
 
 TEST_F(CommandReplayE2E, AnMqtt5BrokerDropsACtlCommandThatWaitedLongerThanItsExpiry) {
-    configure(1, 0);  // ctl reads command_max_age_s = 1 from the config file
+    // ctl reads command_max_age_s = 1 from the config file; no tower runs.
+    tower_.config().set("mqtt", "command_max_age_s", 1LL);
+    write_file(tower_.config_path(), tower_.config().ini());
     // A station with a persistent session, away while the Commands are sent.
     MqttProbe away("fg-replay-away");
     away.set_clean_session(false);
     away.connect(broker_.uri());
-    away.subscribe(kPrefix + "Command");
+    away.subscribe(topic("Command"));
     away.disconnect();
     auto send = [&](const std::string& version, const std::string& cmd) {
         auto ctl = Process::spawn({bin_path("firegimbalctl"), "-c", ini(), "--mqtt-version",
@@ -238,21 +177,22 @@ TEST_F(CommandReplayE2E, AFreshControlCodeZeroAfterAPauseCommandResumesTheSweep)
     EXPECT_EQ(command({{"cmd", "pause"}, {"id", "pa"}}), Json({{"id", "pa"}, {"ok", true}}));
     expect_mode("pause", nullptr);
     probe_.clear();
-    probe_.publish(kPrefix + "ControlCode", "0");  // the value in force, but sent now
+    probe_.publish(topic("ControlCode"), "0");  // the value in force, but sent now
     expect_mode("sweep", nullptr);
 }
 
 TEST_F(CommandReplayE2E, AFreshTargetHdgWithTheSameHeadingPointsAgainAfterResumeAfter) {
-    configure(kMaxAgeS, 1);  // back to the sweep 1 s after pointing
+    tower_.config().set("sweep", "resume_after_s", 1LL);  // back to the sweep 1 s after pointing
     start_daemon();
-    probe_.publish(kPrefix + "ControlCode", "1");
-    probe_.publish(kPrefix + "TargetHDG", "200");
+    probe_.publish(topic("ControlCode"), "1");
+    probe_.publish(topic("TargetHDG"), "200");
     expect_mode("point", 200.0);
-    ASSERT_TRUE(status_where([](const Json& j) { return j.at("mode") == "sweep"; }, 20s))
+    ASSERT_TRUE(wait_status(
+        probe_, [](const Json& j) { return j.at("mode") == "sweep"; }, 20s))
         << "resume_after did not return to the sweep\n"
         << log();
     probe_.clear();
-    probe_.publish(kPrefix + "TargetHDG", "200");
+    probe_.publish(topic("TargetHDG"), "200");
     expect_mode("point", 200.0);
 }
 
