@@ -59,13 +59,9 @@ void Daemon::start() {
 }
 
 void Daemon::begin_capture() {
-    capture_->start(wanted_mode(), target_heading_);
+    update_camera_hold();
+    capture_->start(control_->mode(), control_->target());
     publish_status();
-}
-
-ControlMode Daemon::wanted_mode() const {
-    if (operator_paused_) return ControlMode::Pause;
-    return control_code_ == 1 && !resumed_sweep_ ? ControlMode::Point : ControlMode::Sweep;
 }
 
 std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
@@ -92,6 +88,7 @@ void Daemon::on_camera_state(const std::string& camera, bool online, const std::
         capture_->on_camera_gone(camera);  // its pending kept frame will not come
         record_error("camera " + camera + ": " + reason);
     }
+    update_camera_hold();
     publish_status();
 }
 
@@ -121,44 +118,6 @@ void Daemon::on_encode_failed(const std::string& camera, const std::string& erro
     record_error("camera " + camera + ": frame not saved: " + error);
 }
 
-void Daemon::on_control(const std::string& leaf, const std::string& payload, bool retained) {
-    if (leaf == "Command") return commands_->on_message(payload, retained);
-    if (leaf != "ControlCode" && leaf != "TargetHDG") return;
-    // Desired state: the retained copy redelivered on every reconnect repeats
-    // what was already seen and must not undo a later Command.
-    const auto seen = last_control_payload_.find(leaf);
-    if (retained && seen != last_control_payload_.end() && seen->second == payload) return;
-    last_control_payload_[leaf] = payload;
-    if (leaf == "ControlCode") {
-        const auto parsed = parse_control_code(payload);
-        if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
-        if (std::get<int>(parsed) == control_code_) return;  // retained redelivery: desired state
-        control_code_ = std::get<int>(parsed);
-        operator_paused_ = false;
-        resumed_sweep_ = false;
-    } else if (leaf == "TargetHDG") {
-        const auto parsed = parse_target_heading(payload);
-        if (const auto* err = std::get_if<ControlError>(&parsed)) return record_error(err->message);
-        if (target_heading_ == std::get<double>(parsed)) return;
-        const TravelSettings travel = travel_settings(opt_.config);
-        if (auto why = unreachable_reason(std::get<double>(parsed), travel)) {
-            return record_error("TargetHDG '" + payload + "' refused: " + *why);
-        }
-        target_heading_ = std::get<double>(parsed);
-        resumed_sweep_ = false;
-    } else {
-        return;
-    }
-    spdlog::info("control: {} = {}{}", leaf, payload, retained ? " (retained)" : "");
-    apply_control();
-}
-
-// During homing the mode is applied too: capture is held until the sequence ends.
-void Daemon::apply_control() {
-    capture_->set_mode(wanted_mode(), target_heading_);
-    publish_status();
-}
-
 void Daemon::on_broker(bool connected, const std::string& reason) {
     if (connected) {
         spdlog::info("mqtt: connected");
@@ -179,7 +138,7 @@ StatusReport Daemon::status() const {
     s.tower = opt_.config.tower.name;
     s.version = kVersion;
     const CaptureCycle& cycle = capture_->cycle();
-    s.mode = paused_for_homing_ ? "pause" : to_string(cycle.mode());
+    s.mode = control_->status_mode(cycle.mode());
     s.target_heading = cycle.goal();  // point target, or the headings plan's current stop
     s.telemetry = cycle.last_telemetry();
     s.serial_open = serial_open_;

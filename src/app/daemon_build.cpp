@@ -29,8 +29,7 @@ Daemon::Daemon(DaemonOptions options)
     build_capture();
     build_encoder_pool();
     build_broker();
-    control_code_ = opt_.config.capture.control_code;
-    target_heading_ = opt_.config.capture.target_heading;
+    control_ = std::make_unique<OperatorControl>(operator_settings(opt_.config));
     build_cameras();
     build_console();
 }
@@ -98,11 +97,14 @@ void Daemon::build_broker() {
                              [this](bool up, const std::string& reason) { on_broker(up, reason); },
                              [this](const std::string& error) { record_error(error); }},
         paho_link_factory(io_));
-    commands_ = std::make_unique<CommandHandler>(CommandHandler::Hooks{
-        [this](const OperatorCommand& cmd, const std::string& source) {
-            return execute(cmd, source);
-        },
-        [this](const std::string& ack) { broker_->publish_direct("CommandAck", ack, 1, false); }});
+    commands_ = std::make_unique<CommandHandler>(
+        CommandHandler::Hooks{[this](const OperatorCommand& cmd, const std::string& source) {
+                                  return execute(cmd, source);
+                              },
+                              [this](const std::string& ack) {
+                                  broker_->publish_direct("CommandAck", ack, 1, false);
+                              }},
+        command_guard_settings(opt_.config));
 }
 
 void Daemon::build_cameras() {
