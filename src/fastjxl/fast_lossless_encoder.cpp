@@ -180,10 +180,8 @@ void FastLosslessEncoder::write_groups(const Frame& f, unsigned threads) {
     });
 }
 
-std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixel_bytes,
-                                        const EncoderOptions& options,
-                                        std::vector<std::uint8_t>& out) {
-    if (std::string err = validate_image(image, pixel_bytes); !err.empty()) return err;
+// The frame's geometry, and for RGB the colour-transformed planes.
+FastLosslessEncoder::Frame FastLosslessEncoder::plan_frame(const ImageView& image) {
     Frame f;
     f.width = image.width;
     f.height = image.height;
@@ -202,19 +200,19 @@ std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixe
         for (unsigned c = 0; c < 3; ++c)
             f.ycocg[c] = {p + c * pixels, f.width};
     }
-    const unsigned threads = std::max(1U, options.threads);
-    count_all(f, threads);
-    const EntropyCode code = tables_.build(counts_, f.channels, f.row_step > 1);
-    write_groups(f, threads);
+    return f;
+}
 
-    // LfGlobal: no LF dequantisation, the global MA tree and histograms, the global header.
+// LfGlobal: no LF dequantisation, the global MA tree and histograms, the global
+// header; `sections` gets every TOC entry.
+BitWriter FastLosslessEncoder::lf_global(const Frame& f, const EntropyCode& code,
+                                         std::vector<std::uint32_t>& sections) const {
     BitWriter global;
     global.write(1, 1);  // LfChannelDequantization all_default
     global.write(1, 1);  // a global tree follows
     write_ma_tree(global, f.channels);
     write_entropy_code(global, code);
     write_group_header(global, f.channels == 3);
-    std::vector<std::uint32_t> sections;
     if (f.single_group()) {
         // Everything in one section: the group's samples belong to the global stream.
         const BitWriter& g = group_bits_[0];
@@ -223,33 +221,53 @@ std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixe
             global.put(8, g.data()[i]);
         global.pad_to_byte();
         sections.push_back(static_cast<std::uint32_t>(global.byte_size()));
-    } else {
-        global.pad_to_byte();
-        sections.push_back(static_cast<std::uint32_t>(global.byte_size()));
-        sections.insert(sections.end(), f.num_lf_groups + 1, 0);  // LF groups, HfGlobal: empty
-        for (std::size_t g = 0; g < f.num_groups; ++g) {
-            sections.push_back(static_cast<std::uint32_t>(group_bits_[g].byte_size()));
-        }
+        return global;
     }
+    global.pad_to_byte();
+    sections.push_back(static_cast<std::uint32_t>(global.byte_size()));
+    sections.insert(sections.end(), f.num_lf_groups + 1, 0);  // LF groups, HfGlobal: empty
+    for (std::size_t g = 0; g < f.num_groups; ++g)
+        sections.push_back(static_cast<std::uint32_t>(group_bits_[g].byte_size()));
+    return global;
+}
+
+// Headers, TOC and LfGlobal, then the groups in TOC order, into `out`.
+void FastLosslessEncoder::assemble(const ImageView& image, const Frame& f, const BitWriter& global,
+                                   const std::vector<std::uint32_t>& sections,
+                                   std::vector<std::uint8_t>& out) {
     header_.clear();
     write_image_header(header_, image.width, image.height, image.channels, image.orientation);
     write_frame_header(header_);
     write_toc(header_, sections);
     header_.append_bytes(global.data(), global.byte_size());
+    const bool groups_follow = !f.single_group();
     std::size_t total = header_.byte_size();
-    if (!f.single_group()) {
+    if (groups_follow) {
         for (std::size_t g = 0; g < f.num_groups; ++g)
             total += group_bits_[g].byte_size();
     }
     out.resize(total);
     std::memcpy(out.data(), header_.data(), header_.byte_size());
-    if (!f.single_group()) {
-        std::size_t pos = header_.byte_size();
-        for (std::size_t g = 0; g < f.num_groups; ++g) {
-            std::memcpy(out.data() + pos, group_bits_[g].data(), group_bits_[g].byte_size());
-            pos += group_bits_[g].byte_size();
-        }
+    if (!groups_follow) return;
+    std::size_t pos = header_.byte_size();
+    for (std::size_t g = 0; g < f.num_groups; ++g) {
+        std::memcpy(out.data() + pos, group_bits_[g].data(), group_bits_[g].byte_size());
+        pos += group_bits_[g].byte_size();
     }
+}
+
+std::string FastLosslessEncoder::encode(const ImageView& image, std::size_t pixel_bytes,
+                                        const EncoderOptions& options,
+                                        std::vector<std::uint8_t>& out) {
+    if (std::string err = validate_image(image, pixel_bytes); !err.empty()) return err;
+    const Frame f = plan_frame(image);
+    const unsigned threads = std::max(1U, options.threads);
+    count_all(f, threads);
+    const EntropyCode code = tables_.build(counts_, f.channels, f.row_step > 1);
+    write_groups(f, threads);
+    std::vector<std::uint32_t> sections;
+    const BitWriter global = lf_global(f, code, sections);
+    assemble(image, f, global, sections, out);
     return {};
 }
 

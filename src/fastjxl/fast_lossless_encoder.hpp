@@ -46,6 +46,11 @@ class FastLosslessEncoder {
     struct Frame;
     void count_all(const Frame& f, unsigned threads);
     void write_groups(const Frame& f, unsigned threads);
+    Frame plan_frame(const ImageView& image);
+    BitWriter lf_global(const Frame& f, const EntropyCode& code,
+                        std::vector<std::uint32_t>& sections) const;
+    void assemble(const ImageView& image, const Frame& f, const BitWriter& global,
+                  const std::vector<std::uint32_t>& sections, std::vector<std::uint8_t>& out);
 
     std::vector<std::int16_t> ycocg_;    ///< three planes after the RCT (RGB only)
     std::vector<ContextCounts> counts_;  ///< residual counts, per worker and context
