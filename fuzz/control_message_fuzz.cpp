@@ -15,15 +15,11 @@
 #include <string_view>
 
 #include "core/control_message.hpp"
+#include "fuzz_check.hpp"
 
 namespace {
 
-void check(bool ok, const char* what, std::string_view payload) {
-    if (ok) return;
-    std::fprintf(stderr, "invariant broken: %s\npayload: '%.*s'\n", what,
-                 static_cast<int>(payload.size()), payload.data());
-    std::abort();
-}
+using fg::fuzz::check;
 
 bool printable(std::string_view s) {
     for (const unsigned char c : s) {

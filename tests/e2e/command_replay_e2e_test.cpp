@@ -58,14 +58,6 @@ class CommandReplayE2E : public TowerTest {
         return ack_for(payload.at("id"));
     }
 
-    // The tower's state after everything handled so far: the next Status published.
-    Json fresh_status() {
-        probe_.clear();
-        auto s = wait_status(probe_, [](const Json&) { return true; });
-        if (!s) ADD_FAILURE() << "no Status\n" << log();
-        return s.value_or(Json::object());
-    }
-
     void expect_mode(const std::string& mode, const Json& target) {
         EXPECT_TRUE(wait_status(probe_,
                                 [&](const Json& j) {

@@ -53,14 +53,6 @@ class ControlE2E : public TowerTest {
         EXPECT_EQ(command(payload), Json({{"id", id}, {"ok", true}})) << payload;
     }
 
-    // The tower's state now: the next Status published (at least every second).
-    Json fresh_status() {
-        probe_.clear();
-        auto s = wait_status(probe_, [](const Json&) { return true; });
-        if (!s) ADD_FAILURE() << "no Status\n" << log();
-        return s.value_or(Json::object());
-    }
-
     void expect_mode(const std::string& mode, const Json& target) {
         auto s = wait_status(probe_, [&](const Json& j) {
             return j.at("mode") == mode && j.at("target_heading") == target;

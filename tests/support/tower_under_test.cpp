@@ -109,4 +109,11 @@ void TowerTest::connect_probe() {
     probe_.subscribe(topic("#"));
 }
 
+Json TowerTest::fresh_status() {
+    probe_.clear();
+    auto s = wait_status(probe_, [](const Json&) { return true; });
+    if (!s) ADD_FAILURE() << "no Status\n" << tower_.log();
+    return s.value_or(Json::object());
+}
+
 }  // namespace fg::test

@@ -127,6 +127,9 @@ class TowerTest : public ::testing::Test {
     void SetUp() override;
     /// Connects probe_ and subscribes it to every topic of the tower.
     void connect_probe();
+    /// The tower's state after everything handled so far: the next Status
+    /// published (a test failure, and an empty object, when none comes).
+    Json fresh_status();
 
     Options options_;
     TempDir dir_;
