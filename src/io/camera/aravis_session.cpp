@@ -126,6 +126,9 @@ void AravisSession::open_device() {
     // corruption with four cameras opening together): one open at a time.
     static std::mutex open_mutex;
     std::lock_guard open_lock(open_mutex);
+    // The wait may have outlasted a stop request; each open of a dead camera blocks
+    // for its control timeout, so cameras queued behind it must not open after stop.
+    check_stop();
     GErrorSlot err;
     if (is_ipv4(config_.device_id)) {
         // By address: no discovery, no broadcast.
