@@ -348,7 +348,9 @@ TEST_F(MqttLinkTest, InFlightPublishFailsWhenConnectionDies) {
     broker.pause();  // the PUBACK never comes
     const auto id = publish(kEvents, "lost in flight");
     broker.kill();  // the connection closes with the message unacknowledged
-    ASSERT_TRUE(rec_.wait([&] { return rec_.failed_id(id); }));
+    // The link reports the failure, then the disconnect, from one callback on the io
+    // thread: wait for both, or the check can land between the two.
+    ASSERT_TRUE(rec_.wait([&] { return rec_.failed_id(id) && rec_.disconnects >= 1; }));
     std::lock_guard<std::mutex> lock(rec_.mutex);
     EXPECT_TRUE(rec_.delivered.empty());
     EXPECT_EQ(rec_.disconnects, 1);
