@@ -5,6 +5,8 @@
 // Exit status: 0 ok, 64 bad usage, 65 bad input file (EX_DATAERR), 66 input unreadable,
 // 70 the encoder failed, 73 output not writable.
 
+#include <sysexits.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,12 +20,6 @@
 #include "pnm_file.hpp"
 
 namespace {
-
-constexpr int kExUsage = 64;
-constexpr int kExDataErr = 65;
-constexpr int kExNoInput = 66;
-constexpr int kExSoftware = 70;
-constexpr int kExCantCreate = 73;
 
 constexpr const char* kUsage =
     "usage: fg-jxl-encode IN.pgm|IN.ppm OUT.jxl [--encoder fast|libjxl] [--effort N]\n"
@@ -40,7 +36,7 @@ struct Args {
 
 int usage_error(const std::string& what) {
     std::fprintf(stderr, "fg-jxl-encode: %s\n%s", what.c_str(), kUsage);
-    return kExUsage;
+    return EX_USAGE;
 }
 
 bool parse_number(const std::string& text, double lo, double hi, double& value) {
@@ -106,13 +102,13 @@ int main(int argc, char** argv) {
     std::string bytes;
     if (!read_file(a.in, bytes)) {
         std::fprintf(stderr, "fg-jxl-encode: %s: cannot be read\n", a.in.c_str());
-        return kExNoInput;
+        return EX_NOINPUT;
     }
     fg::PnmImage pnm;
     std::string err;
     if (!fg::parse_pnm(bytes, pnm, err)) {
         std::fprintf(stderr, "fg-jxl-encode: %s: %s\n", a.in.c_str(), err.c_str());
-        return kExDataErr;
+        return EX_DATAERR;
     }
     fg::Frame frame;
     frame.camera = a.in;
@@ -132,7 +128,7 @@ int main(int argc, char** argv) {
         const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
         if (!result.ok()) {
             std::fprintf(stderr, "fg-jxl-encode: %s: %s\n", a.in.c_str(), result.error.c_str());
-            return kExSoftware;
+            return EX_SOFTWARE;
         }
         if (dt.count() < best_ms) best_ms = dt.count();
     }
@@ -142,7 +138,7 @@ int main(int argc, char** argv) {
     out.close();
     if (!out) {
         std::fprintf(stderr, "fg-jxl-encode: %s: cannot be written\n", a.out.c_str());
-        return kExCantCreate;
+        return EX_CANTCREAT;
     }
     std::printf("encoder=%s width=%u height=%u channels=%d bytes=%zu best_ms=%.3f\n",
                 fg::jxl_encoder_name(settings.encoder), frame.width, frame.height,
