@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "io/outbox_store.hpp"
+#include "tests/support/outbox_seqs.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -24,12 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-std::vector<std::uint64_t> seqs(const std::vector<OutboxMessage>& v) {
-    std::vector<std::uint64_t> out;
-    for (const auto& m : v)
-        out.push_back(m.seq);
-    return out;
-}
+using test::seqs;
 
 OutboxMessage msg(std::uint64_t seq, std::size_t payload_size = 16) {
     return {seq, "GGS/FWT/T01/CamEvent", std::string(payload_size, 'p')};

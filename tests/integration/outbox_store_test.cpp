@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/outbox_seqs.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -21,12 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-std::vector<std::uint64_t> seqs(const std::vector<OutboxMessage>& v) {
-    std::vector<std::uint64_t> out;
-    for (const auto& m : v)
-        out.push_back(m.seq);
-    return out;
-}
+using test::seqs;
 
 TEST(OutboxStore, AppendedMessagesSurviveAReopenInOrderWithTheirNextSeq) {
     TempDir dir;
