@@ -5,13 +5,14 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <cstdlib>
 
+#include "io/unique_fd.hpp"
+#include "tests/support/output_reader.hpp"
 #include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
@@ -20,32 +21,12 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-// An owned descriptor.
-class Fd {
-  public:
-    explicit Fd(int fd = -1) : fd_(fd) {}
-    Fd(Fd&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
-    Fd& operator=(Fd&& o) noexcept {
-        reset(std::exchange(o.fd_, -1));
-        return *this;
-    }
-    ~Fd() { reset(); }
-    int get() const { return fd_; }
-    void reset(int fd = -1) {
-        if (fd_ >= 0) ::close(fd_);
-        fd_ = fd;
-    }
-
-  private:
-    int fd_;
-};
-
 // A pseudo-terminal: the test holds the master, the daemon gets the slave as its
 // stdin and stdout. Canonical mode (lines, as at a terminal), echo off so the
 // master shows only the daemon's answers.
 struct Pty {
-    Fd master;
-    Fd slave;
+    UniqueFd master;
+    UniqueFd slave;
 
     Pty() {
         master.reset(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
@@ -61,42 +42,8 @@ struct Pty {
     }
 };
 
-// What the daemon wrote to a descriptor, read as it arrives.
-class Reader {
-  public:
-    explicit Reader(int fd) : fd_(fd) {}
-
-    // Waits (poll on the descriptor, no sleeping) until the output holds `text`
-    // after what earlier waits consumed; true when it did within `timeout`.
-    bool wait_for(const std::string& text, std::chrono::milliseconds timeout) {
-        const auto deadline = std::chrono::steady_clock::now() + timeout;
-        while (seen_.find(text, consumed_) == std::string::npos) {
-            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                deadline - std::chrono::steady_clock::now());
-            if (left.count() <= 0) return false;
-            pollfd p{fd_, POLLIN, 0};
-            if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
-            char buf[4096];
-            const ssize_t n = ::read(fd_, buf, sizeof buf);
-            if (n <= 0) return false;  // the writer is gone (EIO on a pty)
-            for (ssize_t i = 0; i < n; ++i) {
-                if (buf[i] != '\r') seen_ += buf[i];  // a terminal writes "\r\n"
-            }
-        }
-        consumed_ = seen_.find(text, consumed_) + text.size();
-        return true;
-    }
-    const std::string& seen() const { return seen_; }
-
-  private:
-    int fd_;
-    std::string seen_;
-    std::size_t consumed_ = 0;
-};
-
 void type(int fd, const std::string& line) {
-    const std::string s = line + "\n";
-    ASSERT_EQ(::write(fd, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+    ASSERT_TRUE(type_line(fd, line)) << line;
 }
 
 class ConsoleE2E : public TowerTest {
@@ -133,7 +80,7 @@ TEST_F(ConsoleE2E, SessionOnATerminal) {
     Pty pty;
     auto& daemon = start({pty.slave.get(), pty.slave.get()});
     pty.slave.reset();  // the daemon holds it now; EIO on the master once it exits
-    Reader out(pty.master.get());
+    OutputReader out(pty.master.get());
 
     type(pty.master.get(), "help");
     ASSERT_TRUE(out.wait_for("quit ", 15s)) << out.seen() << log_text();
@@ -180,11 +127,11 @@ TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
     int out[2];
     ASSERT_EQ(::pipe2(in, O_CLOEXEC), 0);
     ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
-    Fd in_read(in[0]), in_write(in[1]), out_read(out[0]), out_write(out[1]);
+    UniqueFd in_read(in[0]), in_write(in[1]), out_read(out[0]), out_write(out[1]);
     auto& daemon = start({in_read.get(), out_write.get()});
     in_read.reset();
     out_write.reset();
-    Reader answers(out_read.get());
+    OutputReader answers(out_read.get());
 
     type(in_write.get(), "pause");
     type(in_write.get(), "status");
@@ -198,7 +145,7 @@ TEST_F(ConsoleE2E, PipedCommandsThenEndOfInputKeepsTheDaemonRunning) {
 }
 
 TEST_F(ConsoleE2E, StdinOnDevNullRunsWithoutAConsole) {
-    Fd null_in(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+    UniqueFd null_in(::open("/dev/null", O_RDONLY | O_CLOEXEC));
     auto& daemon = start({null_in.get(), Process::Stdio::kClosed});
     ASSERT_TRUE(log_says("console off: stdin is a device that is not a terminal", 15s))
         << log_text();

@@ -5,13 +5,17 @@
 //   - an injected stall and an injected deviation pause capture and show in Status, and
 //     capture resumes once the fault clears.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
 #include <sstream>
 #include <tuple>
 
+#include "io/unique_fd.hpp"
+#include "tests/support/output_reader.hpp"
 #include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
@@ -37,13 +41,16 @@ class MotionE2E : public TowerTest {
 
     // `extra` adds sections of its own ([sweep], [homing], [health]).
     void start_daemon(const std::function<void(TowerConfig&)>& extra,
-                      const std::vector<std::string>& flags = {}) {
+                      const std::vector<std::string>& flags = {},
+                      std::optional<Process::Stdio> console = std::nullopt) {
         TowerConfig& c = tower_.config();
         c.remove_section("sim").remove("mqtt", "reconnect_max_s");
         c.set("serial", "device", tty().string()).set("capture", "trigger_spacing_ms", 0LL);
         c.cameras({"RGB"}, 64, 48).set("camera.RGB", "backend", "sim");
         extra(c);
-        tower_.start(TowerUnderTest::Launch().no_sim().quiet().with(flags));
+        auto launch = TowerUnderTest::Launch().no_sim().quiet().with(flags);
+        if (console) launch.on(*console);
+        tower_.start(launch);
     }
 
     void control(const std::string& line) { std::ofstream(fifo()) << line << "\n"; }
@@ -219,6 +226,47 @@ TEST_F(MotionE2E, SerialNoiseClosedPortAndReopenShowInStatusAndAcks) {
         },
         30s);
     EXPECT_TRUE(back) << logs();
+}
+
+// Issue 9 item 5, on the console: `raw` while the serial port is closed answers with
+// the reason and sends nothing (it used to vanish), and the drop is counted.
+TEST_F(MotionE2E, ConsoleRawWhileThePortIsClosedAnswersWhyAndIsCounted) {
+    int in[2];
+    int out[2];
+    ASSERT_EQ(::pipe2(in, O_CLOEXEC), 0);
+    ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
+    UniqueFd in_read(in[0]), in_write(in[1]), out_read(out[0]), out_write(out[1]);
+    start_sim();
+    start_daemon([](TowerConfig&) {}, {}, Process::Stdio{in_read.get(), out_write.get()});
+    in_read.reset();
+    out_write.reset();
+    OutputReader answers(out_read.get());
+    ASSERT_TRUE(wait_status(
+        probe_, [](const Json& s) { return s["serial_open"] == true; }, 20s))
+        << logs();
+    ASSERT_TRUE(type_line(in_write.get(), "raw p"));
+    ASSERT_TRUE(answers.wait_for("ok: raw", 15s)) << answers.seen() << logs();
+
+    sim_.signal(SIGKILL);
+    fs::remove(tty());
+    probe_.clear();
+    const auto closed = wait_status(
+        probe_, [](const Json& s) { return s["serial_open"] == false; }, 20s);
+    ASSERT_TRUE(closed) << logs();
+    const int dropped_before = (*closed)["counters"]["serial_commands_dropped"];
+
+    ASSERT_TRUE(type_line(in_write.get(), "raw p"));
+    ASSERT_TRUE(answers.wait_for("error: raw: serial " + tty().string() + " closed", 15s))
+        << answers.seen() << logs();
+    ASSERT_TRUE(answers.wait_for("'p' not sent", 5s)) << answers.seen();
+    EXPECT_TRUE(wait_status(
+        probe_,
+        [&](const Json& s) {
+            return s["counters"]["serial_commands_dropped"] == dropped_before + 1;
+        },
+        20s))
+        << logs();
+    EXPECT_TRUE(tower_.process().running());
 }
 
 }  // namespace

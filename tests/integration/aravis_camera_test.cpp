@@ -31,8 +31,8 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-const auto* const kNetns = ::testing::AddGlobalTestEnvironment(
-    new test::NetNamespaceEnvironment({"127.0.0.2", "127.0.0.3", "127.0.0.4", "127.0.0.5"}));
+const auto* const kNetns = ::testing::AddGlobalTestEnvironment(new test::NetNamespaceEnvironment(
+    {"127.0.0.2", "127.0.0.3", "127.0.0.4", "127.0.0.5", "127.0.0.6"}));
 
 // Collects what the camera thread reports; the test thread waits on it.
 class Recorder {
@@ -48,7 +48,24 @@ class Recorder {
                     states_.emplace_back(online, reason);
                     cv_.notify_all();
                 },
-                {}};
+                [this](const TriggerTag& t, const std::string& problem) {
+                    std::lock_guard l(m_);
+                    failures_.emplace_back(t, problem);
+                    cv_.notify_all();
+                }};
+    }
+    /// Waits for a kept frame the camera gave up on: its tag and the problem.
+    std::optional<std::pair<TriggerTag, std::string>> next_failure(
+        std::chrono::milliseconds timeout) {
+        std::unique_lock l(m_);
+        if (!cv_.wait_for(l, timeout, [&] { return !failures_.empty(); })) return std::nullopt;
+        auto f = failures_.front();
+        failures_.pop_front();
+        return f;
+    }
+    std::size_t frames_received() {
+        std::lock_guard l(m_);
+        return frames_.size();
     }
     std::optional<Frame> next_frame(std::chrono::milliseconds timeout) {
         std::unique_lock l(m_);
@@ -79,6 +96,7 @@ class Recorder {
     std::condition_variable cv_;
     std::deque<Frame> frames_;
     std::deque<std::pair<bool, std::string>> states_;
+    std::deque<std::pair<TriggerTag, std::string>> failures_;
 };
 
 CameraConfig config_for(const std::string& name, const std::string& address, std::uint32_t w,
@@ -270,6 +288,35 @@ TEST_F(AravisCameraTest, AnExceptionOnTheCameraThreadMakesItOfflineAndItReopens)
     ASSERT_TRUE(f);
     EXPECT_EQ(f->tag.cycle, 2u);
     EXPECT_EQ(cam.counters().reopens, 1u);
+    cam.stop();
+}
+
+// Issue 9 item 6: a kept frame that never arrives complete is given up after its
+// retries and reported through on_frame_failed with its tag, so the capture cycle
+// stops waiting for it before the gimbal moves on.
+TEST_F(AravisCameraTest, AKeptFrameLostOnTheWireIsReportedFailedAfterItsRetries) {
+    auto cam_proc = fake("127.0.0.6", "FG-LOSSY");
+    cam_proc.lose_packets(1000);  // every stream packet: no frame ever arrives
+    cam_proc.start();
+    Recorder rec;
+    CameraConfig config = config_for("ACR", "127.0.0.6", 64, 48);
+    config.frame_timeout_ms = 300;
+    config.frame_retries = 1;
+    AravisCamera cam(config);
+    cam.start(rec.handlers());
+    ASSERT_TRUE(rec.wait_state(true, 10s));
+    ASSERT_TRUE(cam.trigger(tag(7, 0, true)));
+    const auto failure = rec.next_failure(10s);
+    ASSERT_TRUE(failure) << "on_frame_failed was not called";
+    EXPECT_EQ(failure->first.cycle, 7u);
+    EXPECT_TRUE(failure->first.keep);
+    EXPECT_FALSE(failure->second.empty());
+    const CameraCounters c = cam.counters();
+    EXPECT_EQ(c.frames_failed, 1u);
+    EXPECT_EQ(c.frame_retries, 1u);
+    EXPECT_EQ(c.frame_timeouts + c.frames_incomplete, 2u) << "one try and one retry";
+    EXPECT_EQ(c.frames_delivered, 0u);
+    EXPECT_EQ(rec.frames_received(), 0u);
     cam.stop();
 }
 

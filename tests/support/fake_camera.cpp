@@ -36,6 +36,10 @@ void FakeCamera::start() {
         argv.push_back("-g");
         argv.push_back(genicam_.string());
     }
+    if (lost_per_thousand_ > 0) {
+        argv.push_back("-r");
+        argv.push_back(std::to_string(lost_per_thousand_));
+    }
     process_ = Process::spawn(argv, log_);
     if (!wait_until([&] { return udp_listening(address_, 3956); }, 10s))
         throw std::runtime_error("fake camera " + serial_ + " on " + address_ +

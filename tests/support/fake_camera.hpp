@@ -27,6 +27,9 @@ class FakeCamera {
     ~FakeCamera() = default;
     FakeCamera(FakeCamera&&) = default;
 
+    /// From the next start(): the camera drops this many of every thousand stream
+    /// packets (the fake's -r option), so frames arrive incomplete or not at all.
+    void lose_packets(int per_thousand) { lost_per_thousand_ = per_thousand; }
     /// Starts the process and waits until its control port is bound (throws after 10 s).
     void start();
     /// SIGKILL and reap: the camera stops answering at once, like a pulled cable.
@@ -41,6 +44,7 @@ class FakeCamera {
     std::string serial_;
     std::filesystem::path genicam_;
     std::filesystem::path log_;
+    int lost_per_thousand_ = 0;
     Process process_;
 };
 
