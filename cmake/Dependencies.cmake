@@ -14,6 +14,8 @@ if(NOT FG_FUZZ_ONLY)
     find_package(PahoMqttCpp REQUIRED)
     # Aravis 0.8 (GenICam cameras); its .pc also needs libusb-1.0-0-dev.
     pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+    # sd_notify (io/systemd_notifier): READY, STATUS, the watchdog under systemd.
+    pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
     # --display: OpenCV highgui (Qt backend on Debian 12) for the window, X11 to check that
     # a display can be opened before Qt would abort the process.
     # The split libopencv-*-dev packages ship no CMake config or .pc file: find them by hand.

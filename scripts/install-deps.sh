@@ -10,7 +10,7 @@ libboost-dev libboost-program-options-dev libboost-system-dev
 libpaho-mqttpp-dev libpaho-mqtt-dev libssl-dev
 libjxl-dev libjxl-tools
 libaravis-dev aravis-tools libusb-1.0-0-dev
-libinih-dev nlohmann-json3-dev libspdlog-dev
+libinih-dev nlohmann-json3-dev libspdlog-dev libsystemd-dev
 libgtest-dev libgmock-dev libbenchmark-dev
 mosquitto mosquitto-clients
 iproute2 procps util-linux openssl

@@ -56,6 +56,7 @@ void Daemon::start() {
     console_->start();
     if (opt_.init) run_homing();  // holds capture until the sequence is done
     begin_capture();
+    service_->start();
 }
 
 void Daemon::begin_capture() {
@@ -82,6 +83,7 @@ void Daemon::on_frame(Frame frame) {
 
 void Daemon::on_camera_state(const std::string& camera, bool online, const std::string& reason) {
     cameras_online_[camera] = online;
+    service_->part_answered("camera " + camera);
     if (online) {
         spdlog::info("camera {}: online", camera);
     } else {
@@ -94,6 +96,7 @@ void Daemon::on_camera_state(const std::string& camera, bool online, const std::
 
 void Daemon::on_saved(const SavedFrame& s) {
     ++counters_.frames_saved;
+    service_->encoder_progress();
     CamEvent e;
     e.tower = opt_.config.tower.name;
     e.camera = s.camera;
@@ -115,6 +118,7 @@ void Daemon::on_saved(const SavedFrame& s) {
 
 void Daemon::on_encode_failed(const std::string& camera, const std::string& error) {
     ++counters_.frames_failed;
+    service_->encoder_progress();
     record_error("camera " + camera + ": frame not saved: " + error);
 }
 
@@ -181,6 +185,8 @@ void Daemon::arm_status_timer() {
 void Daemon::shutdown() {
     if (shutting_down_) return;
     shutting_down_ = true;
+    service_->stopping();
+    hang_hook_->stop();
     capture_->stop();
     homing_->cancel();
     console_->stop();

@@ -24,6 +24,8 @@
 #include "app/console.hpp"
 #include "app/display.hpp"
 #include "app/homing.hpp"
+#include "app/loop_hang_hook.hpp"
+#include "app/service_reporter.hpp"
 #include "app/sim_tower.hpp"
 #include "core/config.hpp"
 #include "core/messages.hpp"
@@ -33,6 +35,7 @@
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/serial_link.hpp"
+#include "io/systemd_notifier.hpp"
 
 namespace fg {
 
@@ -70,6 +73,7 @@ class Daemon {
     void build_broker();
     void build_cameras();
     void build_console();
+    void build_service();
     void start();
     void begin_capture();
     void on_line(std::string_view line);
@@ -121,6 +125,9 @@ class Daemon {
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic
     std::unique_ptr<Console> console_;          ///< stdin commands, when stdin is a tty/pipe
+    SystemdNotifier notifier_;                  ///< NOTIFY_SOCKET (inactive when unset)
+    std::unique_ptr<ServiceReporter> service_;  ///< READY/STATUS/WATCHDOG/STOPPING for systemd
+    std::unique_ptr<LoopHangHook> hang_hook_;   ///< test only (app/loop_hang_hook.hpp)
 
     /// The operator's standing orders (mode, target, pause, homing): core policy.
     std::unique_ptr<OperatorControl> control_;

@@ -32,6 +32,7 @@ Daemon::Daemon(DaemonOptions options)
     control_ = std::make_unique<OperatorControl>(operator_settings(opt_.config));
     build_cameras();
     build_console();
+    build_service();
 }
 
 // startup_check found the root creatable; creating it can still fail (a full
@@ -118,6 +119,30 @@ void Daemon::build_cameras() {
         cameras_.push_back(make_camera(cam, backend, scene, heading));
         cameras_online_[cam.name] = false;
     }
+}
+
+// systemd (Type=notify): READY once the serial link and every camera answered once.
+void Daemon::build_service() {
+    notifier_ = SystemdNotifier::from_environment();
+    ServiceReporter::Settings s;
+    s.enabled = notifier_.active();
+    s.parts.push_back("serial");
+    for (const auto& cam : cameras_)
+        s.parts.push_back("camera " + cam->name());
+    s.status_interval = ms_from_seconds(opt_.config.mqtt.status_interval_s);
+    if (const auto usec = notifier_.watchdog_interval())
+        s.watchdog_interval = std::chrono::duration_cast<Millis>(*usec);
+    service_ = std::make_unique<ServiceReporter>(
+        io_, std::move(s),
+        ServiceReporter::Hooks{[this](const std::string& a) { return notifier_.notify(a); },
+                               [this] { return status(); },
+                               [this] {
+                                   std::size_t waiting = 0;
+                                   for (const auto& [cam, depth] : pool_->queue_depths())
+                                       waiting += depth;
+                                   return waiting;
+                               }});
+    hang_hook_ = std::make_unique<LoopHangHook>(io_);
 }
 
 void Daemon::build_console() {

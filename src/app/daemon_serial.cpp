@@ -38,6 +38,7 @@ void Daemon::on_overlong_line() {
 
 void Daemon::on_serial_state(bool open, const std::string& reason) {
     serial_open_ = open;
+    service_->part_answered("serial");
     if (open) {
         spdlog::info("serial: {} open", serial_device_);
     } else {

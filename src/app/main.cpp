@@ -39,7 +39,7 @@ fg::DaemonOptions daemon_options(const fg::CliOptions& cli, fg::Config config) {
 // Every problem on its own line, so one run of --check-config lists them all.
 int refuse(const std::vector<std::string>& problems) {
     for (const auto& p : problems)
-        std::cerr << "firegimbal: configuration error: " << p << "\n";
+        std::cerr << fg::stderr_error_prefix() << "firegimbal: configuration error: " << p << "\n";
     return EX_CONFIG;
 }
 
@@ -77,10 +77,11 @@ int main(int argc, char** argv) {
         fg::Daemon daemon(std::move(opt));
         return daemon.run();
     } catch (const fg::ConfigError& e) {
-        std::cerr << "firegimbal: configuration error: " << e.what() << "\n";
+        std::cerr << fg::stderr_error_prefix() << "firegimbal: configuration error: " << e.what()
+                  << "\n";
         return EX_CONFIG;
     } catch (const std::exception& e) {
-        std::cerr << "firegimbal: fatal: " << e.what() << "\n";
+        std::cerr << fg::stderr_error_prefix() << "firegimbal: fatal: " << e.what() << "\n";
         return EX_SOFTWARE;
     }
 }

@@ -5,4 +5,4 @@ target_include_directories(fg_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # No fg_sim: the simulated camera draws through the SimScene interface, and the
 # app wires the sim library's renderer into it (app/rendered_scene.*).
 target_link_libraries(fg_io PUBLIC fg_core fg_fastjxl Boost::headers PahoMqttCpp::paho-mqttpp3
-                      PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads PRIVATE spdlog::spdlog)
+                      PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads PRIVATE spdlog::spdlog PkgConfig::SYSTEMD)
