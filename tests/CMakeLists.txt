@@ -40,3 +40,11 @@ add_test(NAME build.install
                  -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 set_tests_properties(build.install PROPERTIES LABELS e2e)
+
+# The systemd unit: `systemd-analyze verify` without a warning and `security`
+# at or below exposure 2.0 (the threshold is in tenths); docs/operations.md.
+add_test(NAME service.unit
+         COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_SOURCE_DIR}/systemd/firegimbal.service
+                 -DPROGRAM=$<TARGET_FILE:firegimbal> -DWORK_DIR=${PROJECT_BINARY_DIR}/unit-check
+                 -DTHRESHOLD=20 -P ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_check.cmake)
+set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRESSION "SKIP:")
