@@ -52,3 +52,6 @@ add_subdirectory(tools)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# The Debian package, man pages and docs (make package).
+include(cmake/Packaging.cmake)

@@ -63,3 +63,16 @@ format-check: deps
 
 clean:
 	rm -rf $(BUILD_DIR) $(FUZZ_DIR) $(ASAN_DIR)
+
+# The Debian package (docs/operations.md, "Install, upgrade and the service"):
+# builds only what the package holds in $(BUILD_DIR), then CPack packs it into
+# $(PACKAGE_DIR). It packs that tree as configured (RelWithDebInfo by default,
+# stripped by CPack): not a sanitizer tree.
+PACKAGE_DIR ?= $(BUILD_DIR)/package
+PACKAGE_TARGETS = firegimbal firegimbal-sim firegimbalctl fg_man_pages fg_changelog
+
+.PHONY: package
+package: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(PACKAGE_TARGETS)
+	cd $(BUILD_DIR) && cpack -G DEB -B $(abspath $(PACKAGE_DIR))
+	@ls $(abspath $(PACKAGE_DIR))/*.deb

@@ -12,6 +12,7 @@ libjxl-dev libjxl-tools
 libaravis-dev aravis-tools libusb-1.0-0-dev
 libinih-dev nlohmann-json3-dev libspdlog-dev libsystemd-dev
 libgtest-dev libgmock-dev libbenchmark-dev
+systemd lintian dpkg-dev groff-base
 mosquitto mosquitto-clients
 iproute2 procps util-linux openssl
 libopencv-core-dev libopencv-imgproc-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils

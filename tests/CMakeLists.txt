@@ -48,3 +48,17 @@ add_test(NAME service.unit
                  -DPROGRAM=$<TARGET_FILE:firegimbal> -DWORK_DIR=${PROJECT_BINARY_DIR}/unit-check
                  -DTHRESHOLD=20 -P ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_check.cmake)
 set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRESSION "SKIP:")
+
+# `make package`: the .deb's files, conffile, scripts, dependencies, lintian
+# (about a minute: `ctest -L package` runs it alone).
+add_test(NAME package.deb
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_check.cmake)
+set_tests_properties(package.deb PROPERTIES LABELS "package" TIMEOUT 600)
+
+# The man pages say what --help says (same options), for this version.
+add_test(NAME man.pages
+         COMMAND ${CMAKE_COMMAND} -DBIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 -DMAN_DIR=${PROJECT_BINARY_DIR}/man -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page_check.cmake)
+set_tests_properties(man.pages PROPERTIES LABELS "package")
