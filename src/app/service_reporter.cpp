@@ -40,7 +40,7 @@ void ServiceReporter::start() {
     if (watchdog_) {
         spdlog::info("systemd: watchdog ping every {} ms (WatchdogSec {} s)",
                      watchdog_->ping_period().count(), whole_seconds(*settings_.watchdog_interval));
-        watchdog_tick();  // the first ping now: start-up before the loop ran counted too
+        watchdog_tick();  // the first ping at once, then every period
     } else {
         spdlog::info("systemd: notify socket set, no watchdog");
     }
