@@ -67,7 +67,7 @@ TEST_F(SystemdE2E, SaysReadyWithItsStatusThenPingsTheWatchdogAndStopsCleanly) {
 }
 
 TEST_F(SystemdE2E, ABlockedControlLoopStopsTheWatchdogPingsWhileItsBrokerLinkStaysUp) {
-    start_under_systemd("5");
+    start_under_systemd("8");  // longer than the 3 s window below, with room for a slow test
     ASSERT_TRUE(tower_.log_shows("test hook armed")) << tower_.log();
     ASSERT_TRUE(notify_.wait_for(has_line("READY=1"), 20s)) << tower_.log();
     ASSERT_TRUE(notify_.wait_for(has_line("WATCHDOG=1"), 2s));
@@ -84,7 +84,7 @@ TEST_F(SystemdE2E, ABlockedControlLoopStopsTheWatchdogPingsWhileItsBrokerLinkSta
     // Paho's threads keep the broker link alive meanwhile: MQTT alone would not tell.
     EXPECT_FALSE(probe_.wait_for(MqttProbe::message_is(topic("Availability"), "offline"), 0ms));
 
-    ASSERT_TRUE(tower_.log_shows("test hook: control loop released", 1, 10s));
+    ASSERT_TRUE(tower_.log_shows("test hook: control loop released", 1, 15s));
     EXPECT_TRUE(notify_.wait_for(has_line("WATCHDOG=1"), 2s)) << "pings resume with the loop";
     tower_.stop();
 }
