@@ -40,3 +40,25 @@ add_test(NAME build.install
                  -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 set_tests_properties(build.install PROPERTIES LABELS e2e)
+
+# The systemd unit: `systemd-analyze verify` without a warning and `security`
+# at or below exposure 2.0 (the threshold is in tenths); docs/operations.md.
+add_test(NAME service.unit
+         COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_SOURCE_DIR}/systemd/firegimbal.service
+                 -DPROGRAM=$<TARGET_FILE:firegimbal> -DWORK_DIR=${PROJECT_BINARY_DIR}/unit-check
+                 -DTHRESHOLD=20 -P ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_check.cmake)
+set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRESSION "SKIP:")
+
+# `make package`: the .deb's files, conffile, scripts, dependencies, lintian
+# (about a minute: `ctest -L package` runs it alone).
+add_test(NAME package.deb
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_check.cmake)
+set_tests_properties(package.deb PROPERTIES LABELS "package" TIMEOUT 600)
+
+# The man pages say what --help says (same options), for this version.
+add_test(NAME man.pages
+         COMMAND ${CMAKE_COMMAND} -DBIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 -DMAN_DIR=${PROJECT_BINARY_DIR}/man -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page_check.cmake)
+set_tests_properties(man.pages PROPERTIES LABELS "package")
