@@ -104,7 +104,18 @@ void CaptureDriver::handle(const HealthEvents& events) {
 
 void CaptureDriver::on_kept_answered(std::uint64_t cycle, const std::string& camera) {
     if (!running_) return;
+    refresh_backlog();  // the frame just queued counts before the cycle ends
     execute(cycle_.on_kept_answered(cycle, camera, Clock::now()));
+}
+
+void CaptureDriver::on_encoder_progress() {
+    if (running_) refresh_backlog();
+}
+
+void CaptureDriver::refresh_backlog() {
+    if (!hooks_.encoder_over_mark) return;
+    const bool over = hooks_.encoder_over_mark();
+    if (over != cycle_.backlog().over()) execute(cycle_.set_encoder_backlog(over, Clock::now()));
 }
 
 void CaptureDriver::on_camera_gone(const std::string& camera) {
@@ -176,6 +187,7 @@ void CaptureDriver::on_timer() {
     if (!running_) return;
     const auto now = Clock::now();
     ++depth_;
+    refresh_backlog();
     handle(health_.on_tick(now));
     execute(cycle_.on_tick(now));
     if (--depth_ == 0) rearm();

@@ -38,6 +38,9 @@ class CaptureDriver {
         /// Trust regained and [health] rehome_on_recovery: run homing now (the driver
         /// keeps capture held until set_homing_hold(false)). May be empty.
         std::function<void()> rehome;
+        /// Whether the encoder queues are over their mark (core/backlog_wait.hpp): a due
+        /// cycle then waits. May be empty (no back-pressure).
+        std::function<bool()> encoder_over_mark;
     };
 
     CaptureDriver(boost::asio::io_context& io, CycleSettings settings, HealthSettings health,
@@ -50,6 +53,8 @@ class CaptureDriver {
     void capture_now();
     /// `camera` delivered its kept frame of `cycle`, or gave it up after its retries.
     void on_kept_answered(std::uint64_t cycle, const std::string& camera);
+    /// An encoder worker took a frame off its queue: a waiting cycle may start now.
+    void on_encoder_progress();
     /// `camera` went offline: the cycle stops waiting for its kept frame.
     void on_camera_gone(const std::string& camera);
     /// Homing holds capture from true to false (works before start()).
@@ -76,6 +81,7 @@ class CaptureDriver {
     void execute(const Actions& actions);
     void apply(const CaptureAction& action, Followups& f);
     void handle(const HealthEvents& events);
+    void refresh_backlog();
     void update_hold();
     void rearm();
     void on_timer();

@@ -21,6 +21,7 @@ CycleSettings cycle_settings(const Config& c) {
     s.travel = travel_settings(c);
     s.resume_after = ms_from_seconds(c.sweep.resume_after_s);
     s.kept_frame_wait = kept_frame_wait(c.cameras, c.capture.settle_frames);
+    s.backlog_wait = ms_from_seconds(c.capture.backlog_wait_s);
     return s;
 }
 

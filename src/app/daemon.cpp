@@ -75,9 +75,11 @@ std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
 // Runs on the control thread; the frame was posted from a camera thread.
 void Daemon::on_frame(Frame frame) {
     if (!frame.tag.keep || shutting_down_) return;  // settle frames are dropped here
-    capture_->on_kept_answered(frame.tag.cycle, frame.camera);
-    pool_->submit(std::move(frame));
+    const std::uint64_t cycle = frame.tag.cycle;
+    const std::string camera = frame.camera;
+    pool_->submit(std::move(frame));  // first: the cycle's end sees the frame in the backlog
     counters_.frames_dropped = pool_->frames_dropped();
+    capture_->on_kept_answered(cycle, camera);
 }
 
 void Daemon::on_camera_state(const std::string& camera, bool online, const std::string& reason) {
@@ -146,6 +148,8 @@ StatusReport Daemon::status() const {
     for (const auto& cam : cameras_)  // thread-safe snapshots of the camera threads' counters
         s.camera_counters[cam->name()] = cam->counters();
     s.queue_depths = pool_->queue_depths();
+    for (const auto& [camera, queued] : s.queue_depths)
+        s.encoder_backlog += queued;
     s.outbox_depth = broker_->outbox_depth();
     s.counters = counters_;
     s.counters.frames_dropped = pool_->frames_dropped();
@@ -155,6 +159,10 @@ StatusReport Daemon::status() const {
     s.counters.journal_records_skipped = broker_->journal().recovered().damaged_stretches;
     s.counters.serial_reopens = serial_->reopen_count();  // opens after the first, not closes
     s.counters.serial_commands_dropped = serial_->commands_dropped();
+    const BacklogWait& backlog = cycle.backlog();
+    s.counters.backlog_waits = backlog.waits();
+    s.counters.backlog_waits_expired = backlog.waits_expired();
+    s.counters.backlog_wait_ms = static_cast<std::uint64_t>(backlog.waited(Clock::now()).count());
     s.last_error = last_error_;
     s.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
     s.broker = broker_->broker_state();

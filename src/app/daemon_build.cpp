@@ -11,6 +11,7 @@
 #include "app/component_settings.hpp"
 #include "app/daemon.hpp"
 #include "app/rendered_scene.hpp"
+#include "core/backlog_wait.hpp"
 #include "core/config_check.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "io/camera/camera_factory.hpp"
@@ -66,7 +67,10 @@ void Daemon::build_capture() {
                              },
                              [this] { on_resumed_sweep(); },
                              [this](const HealthEvent& e) { on_health(e); },
-                             [this] { run_homing(); }});
+                             [this] { run_homing(); },
+                             [this, depth = static_cast<std::size_t>(c.storage.queue_depth)] {
+                                 return pool_ && backlog_over_mark(pool_->queue_depths(), depth);
+                             }});
     capture_->set_rehome_on_recovery(c.health.rehome_on_recovery);
     homing_ = std::make_unique<Homing>(io_, ms_from_seconds(c.homing.wait_s), send);
     homing_->set_on_progress([this] { publish_status(); });
@@ -74,9 +78,12 @@ void Daemon::build_capture() {
 
 void Daemon::build_encoder_pool() {
     if (opt_.display) display_ = std::make_unique<FrameDisplay>();
-    // Threads: on_started runs on an encoder worker; offer() only shrinks the frame.
-    std::function<void(const Frame&)> on_started;
-    if (display_) on_started = [d = display_.get()](const Frame& f) { d->offer(f); };
+    // Threads: on_started runs on an encoder worker; offer() only shrinks the frame, and
+    // the queue that just shrank may let a cycle waiting for the encoders start.
+    auto on_started = [this, d = display_.get()](const Frame& f) {
+        if (d) d->offer(f);
+        boost::asio::post(io_, [this] { capture_->on_encoder_progress(); });
+    };
     // Threads: on_saved and on_failed run on an encoder worker and only post.
     pool_ = std::make_unique<EncoderPool>(
         encoder_pool_settings(opt_.config, opt_.demo ? opt_.demo_file : std::string()),

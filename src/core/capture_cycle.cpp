@@ -20,7 +20,7 @@ std::string describe(ControlMode mode, const std::optional<double>& target) {
 }  // namespace
 
 CaptureCycle::CaptureCycle(CycleSettings settings)
-    : s_(validated_cycle_settings(settings)), plan_(s_.plan) {}
+    : s_(validated_cycle_settings(settings)), plan_(s_.plan), backlog_(s_.backlog_wait) {}
 
 Actions CaptureCycle::start(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
     if (started_) return set_mode(mode, target_deg, now);
@@ -44,9 +44,8 @@ Actions CaptureCycle::on_telemetry(const MotorTelemetry& t, TimePoint now) {
     // was measured before the controller saw it: it does not count.
     if (phase_ == Phase::Stopping && stopping_before && requests_ == requests_before) {
         samples_.push_back(t.hdg);
-        while (samples_.size() > static_cast<std::size_t>(s_.stable_samples)) {
+        while (samples_.size() > static_cast<std::size_t>(s_.stable_samples))
             samples_.pop_front();
-        }
         advance(now, out);
     }
     return out;
@@ -118,6 +117,11 @@ void CaptureCycle::change_mode(ControlMode mode, std::optional<double> target_de
     advance(now, out);
 }
 
+Actions CaptureCycle::set_encoder_backlog(bool over, TimePoint now) {
+    backlog_.set_over(over, now);
+    return on_tick(now);
+}
+
 Actions CaptureCycle::set_hold(bool held, const std::string& reason, TimePoint now) {
     Actions out;
     advance(now, out);
@@ -167,23 +171,23 @@ Actions CaptureCycle::capture_now(TimePoint now) {
 std::optional<TimePoint> CaptureCycle::next_deadline() const {
     if (!started_) return std::nullopt;
     const std::optional<TimePoint> resume = mode_ == ControlMode::Point ? resume_at_ : std::nullopt;
+    const auto or_resume = [&](TimePoint at) { return resume ? std::min(*resume, at) : at; };
     switch (phase_) {
         case Phase::Waiting:
             // paused / held / no heading yet: only the resume time, if any
             if (!next_start_ || !can_start() || held_) return resume;
-            return resume ? std::min(*resume, *next_start_) : *next_start_;
+            // A due cycle waiting for the encoders: until the wait's bound.
+            return or_resume(backlog_.deadline().value_or(*next_start_));
         case Phase::Stopping: {
             // Until stop_delay has been checked once, its expiry may start the
             // triggers; after that only telemetry or the timeout can change anything.
             const TimePoint delay_at = stop_requested_ + s_.stop_delay;
-            const TimePoint at =
-                last_now_ < delay_at ? delay_at : stop_requested_ + s_.stop_timeout;
-            return resume ? std::min(*resume, at) : at;
+            return or_resume(last_now_ < delay_at ? delay_at : stop_requested_ + s_.stop_timeout);
         }
         case Phase::Triggering:
-            return resume ? std::min(*resume, next_trigger_at_) : next_trigger_at_;
+            return or_resume(next_trigger_at_);
         case Phase::Collecting:
-            return resume ? std::min(*resume, kept_.deadline()) : kept_.deadline();
+            return or_resume(kept_.deadline());
     }
     return std::nullopt;
 }
@@ -226,7 +230,11 @@ bool CaptureCycle::can_start() const {
 }
 
 bool CaptureCycle::try_start(TimePoint now, Actions& out) {
-    if (!started_ || held_ || !next_start_ || *next_start_ > now || !can_start()) return false;
+    if (!started_ || held_ || !next_start_ || *next_start_ > now || !can_start()) {
+        backlog_.not_due(now);
+        return false;
+    }
+    if (!backlog_.may_start(now)) return false;
     begin_cycle(now, out);
     return true;
 }

@@ -34,6 +34,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/backlog_wait.hpp"
 #include "core/cycle_settings.hpp"
 #include "core/frame.hpp"
 #include "core/kept_frame_wait.hpp"
@@ -100,6 +101,11 @@ class CaptureCycle {
     /// cycle is aborted and the next one starts no sooner than kSendRetry from now.
     Actions on_send_failed(const std::string& reason, TimePoint now);
     static constexpr Millis kSendRetry{1000};
+
+    /// The encoder backlog is over its mark (core/backlog_wait.hpp): a due cycle waits,
+    /// up to settings().backlog_wait; back under it, the due cycle starts.
+    Actions set_encoder_backlog(bool over, TimePoint now);
+    const BacklogWait& backlog() const { return backlog_; }
 
     /// When on_tick wants to be called next; nullopt when only events matter.
     std::optional<TimePoint> next_deadline() const;
@@ -169,6 +175,7 @@ class CaptureCycle {
     std::optional<TimePoint> resume_at_;
     std::optional<TimePoint> arrived_at_;  // first rest at the current plan stop (dwell)
     KeptFrameWait kept_;                   // Collecting: the kept frames still awaited
+    BacklogWait backlog_;                  // Waiting: a due cycle held by the encoders
 };
 
 }  // namespace fg

@@ -111,6 +111,7 @@ struct Config {
         double interval_s = 10.0;      ///< [capture] interval_s: [0, 86400], 10; 0 = back to back
         int settle_frames = 3;         ///< [capture] settle_frames: [0, 100], 3
         int trigger_spacing_ms = 400;  ///< [capture] trigger_spacing_ms: [0, 60000], 400
+        double backlog_wait_s = 10.0;  ///< [capture] backlog_wait_s: [0, 3600], 10; 0 = never
         int control_code = 0;          ///< [capture] control_code: start mode, 0 sweep | 1 point
         std::optional<double> target_heading;  ///< [capture] target_heading: [0, 360), unset
     } capture;
@@ -160,6 +161,7 @@ struct Config {
         double telemetry_hz = 20.0;        ///< [sim] telemetry_hz: [1, 1000], 20
         double smoke_bearing_deg = 123.4;  ///< [sim] smoke_bearing_deg: [0, 360), 123.4
         double fov_deg = 40.0;             ///< [sim] fov_deg: horizontal field of view (1, 180], 40
+        int frame_cache_mb = 256;  ///< [sim] frame_cache_mb: views drawn once [0, 65536], 256
     } sim;
 
     std::vector<CameraConfig> cameras;  ///< [camera.NAME] sections, 0..4

@@ -135,6 +135,9 @@ std::vector<GlobalKey> capture_storage_jxl_keys() {
             FG_CFG(capture.settle_frames)),
         int_key<Config>({"capture", "trigger_spacing_ms", "ms", "time between camera triggers"}, 0,
                         60000, FG_CFG(capture.trigger_spacing_ms)),
+        num_key<Config>({"capture", "backlog_wait_s", "s",
+                         "a due cycle waits at most this long for the encoder queues; 0 = never"},
+                        {0, 3600}, FG_CFG(capture.backlog_wait_s)),
         int_key<Config>({"capture", "control_code", "",
                          "start-up mode: 0 automatic sweep, 1 directed (point at target_heading)"},
                         0, 1, FG_CFG(capture.control_code)),
@@ -229,6 +232,8 @@ std::vector<GlobalKey> sim_keys() {
                         {0, 360, false, true}, FG_CFG(sim.smoke_bearing_deg)),
         num_key<Config>({"sim", "fov_deg", "deg", "simulated cameras' horizontal field of view"},
                         {1, 180, true}, FG_CFG(sim.fov_deg)),
+        int_key<Config>({"sim", "frame_cache_mb", "MB", "views kept once drawn; 0 = draw each"}, 0,
+                        65536, FG_CFG(sim.frame_cache_mb)),
     };
 }
 

@@ -41,6 +41,7 @@ CycleSettings validated_cycle_settings(CycleSettings s) {
             "stop_timeout must be longer than stop_delay (at least 100 ms)");
     require(s.resume_after.count() >= 0, "resume_after must be >= 0 ms (0 = never)");
     require(s.kept_frame_wait.count() >= 0, "kept_frame_wait must be >= 0 ms (0 = no wait)");
+    require(s.backlog_wait.count() >= 0, "backlog_wait must be >= 0 ms (0 = never wait)");
     return s;
 }
 

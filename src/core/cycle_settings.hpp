@@ -34,6 +34,8 @@ struct CycleSettings {
     /// After the kept trigger, the gimbal stays until every triggered camera answered
     /// (frame or final failure) or this long has passed; 0 = do not wait (unit tests).
     Millis kept_frame_wait{0};
+    /// Longest wait of a due cycle for the encoder backlog; 0 = never wait.
+    Millis backlog_wait{0};
 };
 
 /// stop_delay is raised to at least this (DESIGN.md 2.3: never trigger sooner).

@@ -45,6 +45,9 @@ Json counters_json(const Counters& c) {
     j["commands_refused"] = c.commands_refused;
     j["journal_records_skipped"] = c.journal_records_skipped;
     j["serial_commands_dropped"] = c.serial_commands_dropped;
+    j["backlog_waits"] = c.backlog_waits;
+    j["backlog_waits_expired"] = c.backlog_waits_expired;
+    j["backlog_wait_ms"] = c.backlog_wait_ms;
     return j;
 }
 
@@ -145,6 +148,7 @@ std::string to_json(const StatusReport& s) {
     j["serial_open"] = s.serial_open;
     j["cameras_online"] = map_json(s.cameras_online);
     j["queue_depths"] = map_json(s.queue_depths);
+    j["encoder_backlog"] = s.encoder_backlog;
     j["outbox_depth"] = s.outbox_depth;
     j["counters"] = counters_json(s.counters);
     j["last_error"] = s.last_error.empty() ? Json(nullptr) : Json(s.last_error);

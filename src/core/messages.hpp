@@ -51,6 +51,11 @@ struct Counters {
         0;  ///< Command payloads refused before running (bad, retained)
     std::uint64_t journal_records_skipped = 0;  ///< damaged outbox journal stretches at start
     std::uint64_t serial_commands_dropped = 0;  ///< motor commands not sent: port closed
+    // Back-pressure (core/backlog_wait.hpp): due cycles that waited for the encoders,
+    // those the bound let go anyway, and the time they waited.
+    std::uint64_t backlog_waits = 0;
+    std::uint64_t backlog_waits_expired = 0;
+    std::uint64_t backlog_wait_ms = 0;
 };
 
 /// One camera's counters as Status reports them (issue 3, docs/cameras.md).
@@ -109,6 +114,7 @@ struct StatusReport {
     bool serial_open = false;
     std::map<std::string, bool> cameras_online;
     std::map<std::string, std::size_t> queue_depths;
+    std::size_t encoder_backlog = 0;  ///< frames queued for the encoders, every camera
     std::size_t outbox_depth = 0;
     Counters counters;
     std::string last_error;  ///< empty: none

@@ -96,10 +96,11 @@ StatusReport sample_status() {
 
 TEST(Messages, StatusFieldsInOrder) {
     const Json j = Json::parse(to_json(sample_status()));
-    EXPECT_EQ(keys(j), (Keys{"tower", "version", "mode", "target_heading", "telemetry",
-                             "serial_open", "cameras_online", "queue_depths", "outbox_depth",
-                             "counters", "last_error", "uptime_s", "broker", "outbox_bytes",
-                             "camera_counters", "sweep", "homing", "health", "capture_held"}));
+    EXPECT_EQ(keys(j), (Keys{"tower",           "version",      "mode",           "target_heading",
+                             "telemetry",       "serial_open",  "cameras_online", "queue_depths",
+                             "encoder_backlog", "outbox_depth", "counters",       "last_error",
+                             "uptime_s",        "broker",       "outbox_bytes",   "camera_counters",
+                             "sweep",           "homing",       "health",         "capture_held"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");
@@ -133,7 +134,8 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
               (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
                     "frames_failed", "events_published", "events_dropped", "cycles_completed",
                     "cycles_aborted", "serial_reopens", "commands_refused",
-                    "journal_records_skipped", "serial_commands_dropped"}));
+                    "journal_records_skipped", "serial_commands_dropped", "backlog_waits",
+                    "backlog_waits_expired", "backlog_wait_ms"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }
