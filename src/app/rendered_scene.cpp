@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "io/camera/cached_sim_scene.hpp"
+
 namespace fg {
 
 namespace {
@@ -28,7 +30,10 @@ std::shared_ptr<const SimScene> make_rendered_scene(const Config::Sim& sim) {
     SceneParams p;
     p.fov_deg = sim.fov_deg;
     p.smoke_bearing_deg = sim.smoke_bearing_deg;
-    return std::make_shared<RenderedScene>(p);
+    auto scene = std::make_shared<RenderedScene>(p);
+    if (sim.frame_cache_mb == 0) return scene;
+    return std::make_shared<CachedSimScene>(
+        scene, static_cast<std::size_t>(sim.frame_cache_mb) * 1024 * 1024);
 }
 
 }  // namespace fg

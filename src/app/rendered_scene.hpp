@@ -26,7 +26,8 @@ class RenderedScene final : public SimScene {
     SceneParams params_;
 };
 
-/// The scene [sim] describes (fov_deg, smoke_bearing_deg), for make_camera().
+/// The scene [sim] describes (fov_deg, smoke_bearing_deg), for make_camera(); each view
+/// drawn once when frame_cache_mb > 0 (io/camera/cached_sim_scene.hpp).
 std::shared_ptr<const SimScene> make_rendered_scene(const Config::Sim& sim);
 
 }  // namespace fg
