@@ -118,7 +118,10 @@ struct Config {
 
     struct Storage {
         std::string root = "/var/lib/firegimbal/images";  ///< [storage] root: folder
-        int queue_depth = 100;  ///< [storage] queue_depth: frames per camera [1, 10000], 100
+        int queue_depth = 100;   ///< [storage] queue_depth: frames per camera [1, 10000], 100
+        int max_total_mb = 0;    ///< [storage] max_total_mb: MiB [0, 100000000], 0 = no limit
+        int min_free_mb = 1024;  ///< [storage] min_free_mb: MiB [0, 100000000], 1024; 0 = none
+        int max_age_days = 0;    ///< [storage] max_age_days: [0, 36500], 0 = keep forever
     } storage;
 
     struct Jxl {
