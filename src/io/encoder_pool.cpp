@@ -127,13 +127,17 @@ void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder) {
 }
 
 void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> bytes) {
+    if (handlers.before_write) handlers.before_write(bytes.size());
     for (int attempt = 0; attempt < kMaxNameAttempts; ++attempt) {
         const UnixMs unix_ms = frame.tag.unix_ms + attempt;
         const std::string relative = frame.camera + "/" + std::to_string(unix_ms) + ".jxl";
         const WriteOutcome out =
             write_file_atomically(settings.root / relative, bytes, settings.file_ops);
         if (out.status == WriteStatus::Exists) continue;  // never reuse a name: try the next ms
-        if (!out.ok()) return fail(frame.camera, out.error);
+        if (!out.ok()) {
+            if (handlers.write_failed) handlers.write_failed(bytes.size(), out.err);
+            return fail(frame.camera, out.error);
+        }
 
         const DisplayedSize size = displayed_size(frame);
         SavedFrame saved_frame{frame.camera,    unix_ms,     frame.tag.heading_deg,
@@ -143,6 +147,7 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
         if (handlers.on_saved) handlers.on_saved(saved_frame);
         return;
     }
+    if (handlers.write_failed) handlers.write_failed(bytes.size(), EEXIST);
     fail(frame.camera, "no free file name for camera " + frame.camera + " from " +
                            std::to_string(frame.tag.unix_ms) + ".jxl to +" +
                            std::to_string(kMaxNameAttempts - 1) + " ms under " +

@@ -8,10 +8,11 @@
 // worker tries <unix_ms + 1>, +2, ... (never overwriting); SavedFrame carries
 // the name actually used.
 //
-// Threads: submit(), close() and the counters may be called from any thread; on_started,
-// on_saved and on_failed run on a worker thread (the app posts them onto its loop). shutdown()
-// and the destructor join the workers: never call them from a handler.
-// Errors: an encode or write failure goes to on_failed and is counted; the worker goes on.
+// Threads: submit(), close() and the counters may be called from any thread; every
+// handler (on_started, before_write, on_saved, write_failed, on_failed) runs on a worker thread
+// (the app posts them onto its loop). shutdown() and the destructor join the workers: never call
+// them from a handler. Errors: an encode or write failure goes to on_failed and is counted; the
+// worker goes on.
 
 #include <cstdint>
 #include <filesystem>
@@ -57,6 +58,11 @@ class EncoderPool {
         std::function<void(const std::string& camera, const std::string& error)> on_failed;
         /// Optional: a worker took this frame off its queue and is about to encode it.
         std::function<void(const Frame&)> on_started;
+        /// Optional: about to write `bytes` (storage retention makes room first).
+        std::function<void(std::uint64_t bytes)> before_write;
+        /// Optional: that write failed with errno `err` (ENOSPC: disk full; 0: not a system
+        /// call); nothing of it was kept. Called before on_failed.
+        std::function<void(std::uint64_t bytes, int err)> write_failed;
     };
 
     /// Starts the workers and removes temp files a crash left under root. Throws

@@ -32,18 +32,30 @@ OutboxStore::OutboxStore(fs::path dir, std::size_t compact_after, FileOps ops)
       dir_(std::move(dir)),
       path_(dir_ / kFileName),
       compact_after_(compact_after) {
-    if (auto [err, warning] = create_folders(ops_, dir_); !err.empty())
-        throw std::runtime_error("outbox folder " + dir_.string() + ": " + err);
+    if (auto [err, warning] = create_folders(ops_, dir_); !err.empty()) {
+        std::error_code ec;
+        fs::create_directories(dir_, ec);
+        if (ec != std::errc::no_space_on_device)
+            throw std::runtime_error("outbox folder " + dir_.string() + ": " + err);
+        degraded_ = "outbox folder " + dir_.string() + ": " + err;  // retried on each append
+        return;
+    }
     std::error_code ec;
     if (fs::exists(path_, ec)) recovered_ = parse_outbox_journal(read_journal(path_));
     announced_ = recovered_.announced;
+    live_ = recovered_.messages.size();
     if (auto err = compact(recovered_.messages, recovered_.next_seq); !err.empty()) {
-        throw std::runtime_error("outbox journal " + path_.string() + ": " + err);
+        // A full disk must not stop the start (issue 10): the journal read above is still
+        // valid as it is, so keep it and append to it; it is compacted once there is room.
+        degraded_ = "outbox journal " + path_.string() + ": " + err + "; kept uncompacted";
+        if (auto open_err = open_for_append(); !open_err.empty()) degraded_ += "; " + open_err;
     }
 }
 
 std::string OutboxStore::open_for_append() {
-    fd_.reset(::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
+    if (auto [err, warning] = create_folders(ops_, dir_); !err.empty()) return err;
+    // O_CREAT: after a start on a full disk there may be no journal yet.
+    fd_.reset(::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600));
     if (!fd_.valid()) return "open " + path_.string() + ": " + errno_text(errno);
     struct stat st {};
     if (::fstat(fd_.get(), &st) != 0) {

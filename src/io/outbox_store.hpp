@@ -20,7 +20,14 @@
 // records were removed (a full disk is not hammered on every ack).
 //
 // Threads: not thread-safe; the daemon uses it on the control thread only.
-// Errors: the constructor throws std::runtime_error naming the file; append,
+// Start-up on a full disk (issue 10): a compaction that cannot be written keeps
+// the old journal as it is and appends to it (its records are all still valid;
+// it is compacted later like any other), so the daemon starts and says why in
+// startup_error(). Without even a folder or a file, appends fail with their
+// error (Status) and the CamEvents live in memory until the disk has room.
+//
+// Errors: the constructor throws std::runtime_error naming the file (a folder
+// that cannot be created for any reason but a full disk); append,
 // remove and compact return an error text (empty = success) so a full disk
 // is a Status error, not a crash.
 
@@ -43,7 +50,8 @@ class OutboxStore {
   public:
     using Recovered = JournalContents;
 
-    /// Creates `dir` if needed, reads the journal and rewrites it compacted.
+    /// Creates `dir` if needed, reads the journal and rewrites it compacted. On a full disk
+    /// neither failure throws (see startup_error()); other folder errors do.
     /// Compaction is wanted once `compact_after` records are dead and they
     /// outnumber the live ones. `ops`: the system calls (tests inject failures).
     explicit OutboxStore(std::filesystem::path dir, std::size_t compact_after = 1024,
@@ -68,6 +76,11 @@ class OutboxStore {
     /// Rewrites the journal holding exactly `live` (temp file, fsync, rename).
     std::string compact(const std::vector<OutboxMessage>& live, std::uint64_t next_seq);
 
+    /// Why opening could not compact the journal, or not even create its folder (a full
+    /// disk): the daemon still starts, appending to the old journal or, failing that,
+    /// keeping CamEvents in memory while every append reports its error. Empty: none.
+    const std::string& startup_error() const { return degraded_; }
+
     const std::filesystem::path& path() const { return path_; }
     std::size_t live() const { return live_; }
 
@@ -88,6 +101,7 @@ class OutboxStore {
     std::size_t dead_ = 0;
     std::size_t compact_after_;
     std::size_t retry_compaction_at_ = 0;  ///< dead_ count before a failed compaction is retried
+    std::string degraded_;                 ///< startup_error()
 };
 
 }  // namespace fg

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 WriteOutcome failure(const std::string& step, const fs::path& path, int err) {
-    return {WriteStatus::Failed, step + " " + path.string() + ": " + errno_text(err), {}};
+    return {WriteStatus::Failed, step + " " + path.string() + ": " + errno_text(err), {}, err};
 }
 
 /// Publishes `tmp` as `final_path` unless that exists: EEXIST is reported, never replaced.
@@ -122,11 +122,13 @@ WriteOutcome write_file_durably(const DurableTarget& t, std::span<const std::uin
     const fs::path folder =
         t.final_path.parent_path().empty() ? fs::path(".") : t.final_path.parent_path();
     auto [folder_error, folder_warning] = create_folders(ops, folder);
-    if (!folder_error.empty()) return {WriteStatus::Failed, folder_error, {}};
+    if (!folder_error.empty()) return {WriteStatus::Failed, folder_error, {}, 0};
     std::error_code ec;
     if (!t.replace && fs::exists(fs::symlink_status(t.final_path, ec))) {
-        return {
-            WriteStatus::Exists, "exists " + t.final_path.string() + ": " + errno_text(EEXIST), {}};
+        return {WriteStatus::Exists,
+                "exists " + t.final_path.string() + ": " + errno_text(EEXIST),
+                {},
+                EEXIST};
     }
     fs::path tmp;
     UniqueFd fd = open_temp(t, folder, tmp);

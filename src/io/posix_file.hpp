@@ -45,6 +45,8 @@ struct WriteOutcome {
     /// On Ok: the file is in place but a folder fsync failed, so its entry may not
     /// survive a power cut ("fsync folder /data/RGB: Input/output error"). Empty: none.
     std::string warning;
+    /// The errno of a failed step (ENOSPC: disk full); 0 when Ok or not from a system call.
+    int err = 0;
     bool ok() const { return status == WriteStatus::Ok; }
 };
 

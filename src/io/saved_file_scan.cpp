@@ -48,7 +48,11 @@ std::string basic_info(const std::string& bytes, SavedFileInfo& out) {
 }  // namespace
 
 std::map<std::string, std::vector<std::string>> list_camera_folders(const fs::path& root) {
-    std::map<std::string, std::vector<std::string>> out;
+    return file_names(scan_camera_folders(root));
+}
+
+std::map<std::string, std::vector<ListedFile>> scan_camera_folders(const fs::path& root) {
+    std::map<std::string, std::vector<ListedFile>> out;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(root, ec)) {
         std::error_code e;
@@ -57,9 +61,21 @@ std::map<std::string, std::vector<std::string>> list_camera_folders(const fs::pa
         auto& files = out[name];
         for (const auto& file : fs::directory_iterator(entry.path(), e)) {
             std::error_code fe;
-            if (file.is_regular_file(fe) && !file.is_symlink(fe))
-                files.push_back(file.path().filename().string());
+            if (!file.is_regular_file(fe) || file.is_symlink(fe)) continue;
+            const std::uint64_t bytes = file.file_size(fe);
+            files.push_back({file.path().filename().string(), fe ? 0 : bytes});
         }
+    }
+    return out;
+}
+
+std::map<std::string, std::vector<std::string>> file_names(
+    const std::map<std::string, std::vector<ListedFile>>& scan) {
+    std::map<std::string, std::vector<std::string>> out;
+    for (const auto& [camera, files] : scan) {
+        auto& names = out[camera];
+        for (const auto& f : files)
+            names.push_back(f.name);
     }
     return out;
 }

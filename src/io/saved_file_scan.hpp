@@ -22,6 +22,20 @@ namespace fg {
 std::map<std::string, std::vector<std::string>> list_camera_folders(
     const std::filesystem::path& root);
 
+struct ListedFile {
+    std::string name;
+    std::uint64_t bytes = 0;
+};
+
+/// The same listing with each regular file's size: the one walk at start-up that both the
+/// reconcile (names) and the retention index (sizes) use.
+std::map<std::string, std::vector<ListedFile>> scan_camera_folders(
+    const std::filesystem::path& root);
+
+/// Only the names of a scan (what the reconcile plans from).
+std::map<std::string, std::vector<std::string>> file_names(
+    const std::map<std::string, std::vector<ListedFile>>& scan);
+
 struct SavedFileInfo {
     std::uint64_t bytes = 0;
     std::uint32_t width = 0;   ///< as displayed (after the stored orientation); 0 if unknown

@@ -3,7 +3,8 @@
 // disk (a tiny tmpfs in a private mount namespace) and with injected write
 // and fdatasync errors; a failed compaction leaves no temp file and is not
 // retried on every ack; per-camera watermarks survive compaction; a journal
-// written before the move to boost::crc_32_type still opens.
+// written before the move to boost::crc_32_type still opens; a start on a full
+// disk (issue 10) opens the journal uncompacted instead of failing.
 
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -162,6 +163,33 @@ TEST(OutboxStoreFaults, AFailedCompactionLeavesNoTempFileAndIsNotRetriedOnEveryA
     EXPECT_TRUE(store.wants_compaction()) << "retried after compact_after more removals";
     EXPECT_EQ(store.compact({}, 7), "");
     EXPECT_FALSE(store.wants_compaction());
+}
+
+TEST(OutboxStoreFaults, AStartOnAFullDiskKeepsTheJournalUncompactedAndAppendsToIt) {
+    TempDir dir;
+    {
+        OutboxStore store(dir.path());
+        ASSERT_EQ(store.append(msg(1), "RGB", 1000), "");
+        ASSERT_EQ(store.append(msg(2), "RGB", 1001), "");
+    }
+    Faults faults;
+    faults.enospc = true;  // the compaction at open cannot be written
+    std::unique_ptr<OutboxStore> store;
+    ASSERT_NO_THROW(store = std::make_unique<OutboxStore>(dir.path(), 1024, faults.ops()));
+    EXPECT_NE(store->startup_error().find("No space left on device"), std::string::npos)
+        << store->startup_error();
+    EXPECT_NE(store->startup_error().find("kept uncompacted"), std::string::npos);
+    EXPECT_EQ(seqs(store->recovered().messages), (std::vector<std::uint64_t>{1, 2}));
+    EXPECT_FALSE(fs::exists(dir.path() / "outbox.journal.tmp"));
+    EXPECT_NE(store->append(msg(3)), "") << "the disk is still full";
+    faults.enospc = false;  // space is back: the old journal is appended to
+    ASSERT_EQ(store->append(msg(4), "RGB", 1002), "");
+    store.reset();
+    OutboxStore again(dir.path());
+    EXPECT_TRUE(again.startup_error().empty()) << again.startup_error();
+    EXPECT_EQ(seqs(again.recovered().messages), (std::vector<std::uint64_t>{1, 2, 4}));
+    EXPECT_EQ(again.announced().at("RGB"), 1002);
+    EXPECT_EQ(again.recovered().damaged_stretches, 0u);
 }
 
 TEST(OutboxStoreFaults, PerCameraWatermarksSurviveCompactionAndAReopen) {
