@@ -1,5 +1,7 @@
 #include "io/serial_link.hpp"
 
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "core/line_splitter.hpp"
+#include "io/instance_lock.hpp"  // flock_holder, holder_text
 
 namespace fg {
 
@@ -27,6 +30,7 @@ struct SerialLink::Impl {
 
     void try_open();
     bool open_port(std::string& reason);
+    bool claim_port(std::string& reason);
     void schedule_reopen();
     void read_next();
     void on_bytes(std::string_view bytes);
@@ -52,6 +56,7 @@ struct SerialLink::Impl {
     std::uint64_t generation = 0;  // bumped on each open: completions of an old port are stale
     std::chrono::milliseconds backoff{0};
     std::optional<std::pair<bool, std::string>> reported;  // last on_state call
+    std::optional<std::string> held_elsewhere;             // the last open found the port in use
     std::atomic<bool> open{false};
     std::atomic<std::uint64_t> opens{0};
     std::atomic<std::uint64_t> dropped{0};
@@ -113,6 +118,10 @@ std::uint64_t SerialLink::commands_dropped() const {
     return impl_->dropped;
 }
 
+std::optional<std::string> SerialLink::held_elsewhere() const {
+    return impl_->held_elsewhere;
+}
+
 std::uint64_t SerialLink::overlong_lines() const {
     return impl_->overlong;
 }
@@ -140,7 +149,18 @@ bool SerialLink::Impl::open_port(std::string& reason) {
     error_code ec;
     // The path is opened anew each time, so a by-id or --link symlink that now points to
     // a different /dev node (after an unplug or a simulator restart) is followed.
+    held_elsewhere.reset();
     port.open(settings.device, ec);
+    if (ec == boost::system::errc::device_or_resource_busy) {  // TIOCEXCL of another process
+        reason = "open " + settings.device + ": in use by " +
+                 holder_text(flock_holder(settings.device)) + " (" + ec.message() + ")";
+        held_elsewhere = reason;
+        return false;
+    }
+    if (!ec && !claim_port(reason)) {
+        close_port();
+        return false;
+    }
     if (!ec) port.set_option(asio::serial_port_base::baud_rate(settings.baud), ec);
     if (!ec && ::tcflush(port.native_handle(), TCIFLUSH) != 0) {
         ec = error_code(errno, boost::system::system_category());
@@ -149,6 +169,21 @@ bool SerialLink::Impl::open_port(std::string& reason) {
     reason = "open " + settings.device + ": " + ec.message();
     close_port();
     return false;
+}
+
+// One daemon per port: an exclusive flock (which binds root too) and TIOCEXCL (so
+// other openers, even ones that do not flock, get EBUSY unless they are root).
+bool SerialLink::Impl::claim_port(std::string& reason) {
+    const int fd = port.native_handle();
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        if (errno != EWOULDBLOCK) return true;  // a device without flock support: go on
+        reason =
+            "open " + settings.device + ": in use by " + holder_text(flock_holder(settings.device));
+        held_elsewhere = reason;
+        return false;
+    }
+    ::ioctl(fd, TIOCEXCL);  // best effort: not every device is a tty
+    return true;
 }
 
 void SerialLink::Impl::schedule_reopen() {

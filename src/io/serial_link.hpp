@@ -17,7 +17,9 @@
 // decides: homing fails, `raw` says so, the capture cycle aborts); lines queued but
 // not yet written when the port closes are dropped. Both are counted in
 // commands_dropped(). Lines longer than 512 bytes (a wrong baud rate, noise) are
-// discarded and reported through on_overlong.
+// discarded and reported through on_overlong. Each open takes an exclusive flock
+// on the port and sets TIOCEXCL (one daemon per port); a port held by another
+// process is a failed open ("in use by pid N"), retried like any other.
 
 #include <boost/asio/io_context.hpp>
 #include <chrono>
@@ -70,6 +72,10 @@ class SerialLink {
     std::uint64_t commands_dropped() const;
     /// Lines discarded for being too long, over every open.
     std::uint64_t overlong_lines() const;
+    /// Why the last open failed because another process holds the port (its flock, or its
+    /// TIOCEXCL); nullopt otherwise. Control thread only. The daemon checks it after its
+    /// first open: a second daemon on one port exits 75 (issue 10).
+    std::optional<std::string> held_elsewhere() const;
 
   private:
     struct Impl;
