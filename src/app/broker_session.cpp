@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -69,8 +70,12 @@ BrokerSession::~BrokerSession() = default;
 // go out first, in their original order.
 void BrokerSession::restore_from_journal() {
     const OutboxStore::Recovered& r = store_->recovered();
-    for (const auto& m : r.messages)
+    for (const auto& m : r.messages) {
         outbox_.restore(m);
+        const auto j = nlohmann::json::parse(m.payload, nullptr, false);
+        if (j.is_object() && j.contains("file") && j["file"].is_string())
+            track_file(m.seq, j["file"].get<std::string>());
+    }
     outbox_.set_next_seq(r.next_seq);
     forget_evicted();
     if (!r.messages.empty()) {
@@ -95,6 +100,7 @@ void BrokerSession::publish_event(CamEvent event) {
     const std::string topic = topic_for(tower_, "CamEvent");
     std::string payload = to_json(event);
     const std::uint64_t seq = outbox_.push(topic, payload);
+    track_file(seq, event.file);
     // Durable before it is published: a crash from here on cannot lose it.
     journal_result(store_->append(OutboxMessage{seq, topic, std::move(payload)}, event.camera,
                                   event.timestamp));
@@ -103,10 +109,24 @@ void BrokerSession::publish_event(CamEvent event) {
 }
 
 void BrokerSession::forget_evicted() {
-    for (const auto seq : outbox_.take_evicted())
+    for (const auto seq : outbox_.take_evicted()) {
+        settle_file(seq);
         journal_result(store_->remove(seq));
+    }
     if (store_->wants_compaction())
         journal_result(store_->compact(outbox_.snapshot(), outbox_.next_seq()));
+}
+
+void BrokerSession::track_file(std::uint64_t seq, std::string file) {
+    if (hooks_.on_event_file) hooks_.on_event_file(file, true);
+    file_by_seq_[seq] = std::move(file);
+}
+
+void BrokerSession::settle_file(std::uint64_t seq) {
+    const auto it = file_by_seq_.find(seq);
+    if (it == file_by_seq_.end()) return;
+    if (hooks_.on_event_file) hooks_.on_event_file(it->second, false);
+    file_by_seq_.erase(it);
 }
 
 void BrokerSession::journal_result(const std::string& error) {
@@ -148,6 +168,7 @@ void BrokerSession::on_delivered(std::uint64_t id) {
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;  // a Status publish, or stale
     if (outbox_.acknowledge(it->second)) {
+        settle_file(it->second);
         journal_result(store_->remove(it->second));
         forget_evicted();
     }

@@ -41,6 +41,10 @@ class BrokerSession {
         std::function<void(bool connected, const std::string& reason)> on_connection;
         /// The outbox journal could not be written (disk full...); may be empty.
         std::function<void(const std::string& error)> on_error = nullptr;
+        /// A CamEvent for `file` ("<CAMERA>/<ms>.jxl") entered the outbox (true: sent or
+        /// restored from the journal, not yet acknowledged) or left it (false: acknowledged
+        /// or dropped); storage retention keeps such images longest. May be empty.
+        std::function<void(const std::string& file, bool in_outbox)> on_event_file = nullptr;
     };
 
     /// Reads [mqtt] password_file, opens the outbox journal and makes the link
@@ -78,6 +82,8 @@ class BrokerSession {
     void on_connect_failed(const std::string& uri, const std::string& reason);
     void forget_evicted();
     void journal_result(const std::string& error);
+    void track_file(std::uint64_t seq, std::string file);
+    void settle_file(std::uint64_t seq);
     void check_flushed();
 
     boost::asio::io_context& io_;
@@ -87,6 +93,7 @@ class BrokerSession {
     std::unique_ptr<OutboxStore> store_;
     std::unique_ptr<MqttLink> link_;
     std::unordered_map<std::uint64_t, std::uint64_t> seq_by_publish_id_;
+    std::unordered_map<std::uint64_t, std::string> file_by_seq_;  ///< CamEvents in the outbox
     std::uint64_t events_published_ = 0;
     BrokerState state_;
     bool ever_connected_ = false;

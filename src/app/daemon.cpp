@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <boost/asio/post.hpp>
+#include <cmath>
 
 #include "app/startup_reconcile.hpp"
 #include "core/control_message.hpp"
@@ -30,9 +31,15 @@ int Daemon::run() {
 void Daemon::start() {
     spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", kVersion,
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
-    announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root);
-    broker_->start();
     serial_->start();
+    check_serial_claimed();  // a second daemon on this port exits 75 before it does anything
+    // A start on a full disk: the journal could not be compacted (io/outbox_store.hpp).
+    if (const auto& why = broker_->journal().startup_error(); !why.empty())
+        record_error("mqtt outbox: " + why);
+    announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root,
+                               file_names(startup_scan_));
+    startup_scan_.clear();
+    broker_->start();
     const auto& jxl = opt_.config.jxl;
     const JxlEncoderKind kind = resolve_jxl_encoder(jxl.encoder, jxl.distance, jxl.effort);
     for (auto& cam : cameras_) {
@@ -53,6 +60,8 @@ void Daemon::start() {
             }});
     }
     arm_status_timer();
+    retention_->request_sweep();  // the free-space gauge and the limits, at once
+    arm_retention_timer();
     console_->start();
     if (opt_.init) run_homing();  // holds capture until the sequence is done
     begin_capture();
@@ -172,6 +181,15 @@ StatusReport Daemon::status() const {
     s.broker = broker_->broker_state();
     s.outbox_bytes = broker_->outbox_bytes();
     s.motion = motion_status();
+    const StorageStats st = retention_->stats();
+    s.counters.images_deleted = st.images_deleted;
+    s.counters.bytes_deleted = st.bytes_deleted;
+    s.counters.undelivered_deleted = st.undelivered_deleted;
+    constexpr double kMiB = 1024.0 * 1024.0;
+    s.storage.used_mb = std::round(static_cast<double>(st.used_bytes) / kMiB * 100.0) / 100.0;
+    if (st.free_bytes)
+        s.storage.free_mb = std::round(static_cast<double>(*st.free_bytes) / kMiB * 100.0) / 100.0;
+    s.storage.files = st.files;
     return s;
 }
 
@@ -199,6 +217,7 @@ void Daemon::shutdown() {
     homing_->cancel();
     console_->stop();
     status_timer_.cancel();
+    retention_timer_.cancel();
     for (auto& cam : cameras_)  // in parallel: a hung camera does not delay the others
         cam->request_stop();
     for (auto& cam : cameras_)

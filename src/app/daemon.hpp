@@ -34,8 +34,11 @@
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
+#include "io/instance_lock.hpp"
+#include "io/saved_file_scan.hpp"
 #include "io/serial_link.hpp"
 #include "io/systemd_notifier.hpp"
+#include "io/storage_retention.hpp"
 
 namespace fg {
 
@@ -67,6 +70,13 @@ class Daemon {
   private:
     // Construction, one builder per part (app/daemon_build.cpp).
     void create_storage_root();
+    // Storage retention, a full disk and the instance locks (app/daemon_storage.cpp).
+    void lock_instance();
+    void build_storage();
+    void check_serial_claimed();
+    void on_disk_full(std::uint64_t bytes);
+    void on_storage_swept(const StorageStats& stats);
+    void arm_retention_timer();
     void build_serial();
     void build_capture();
     void build_encoder_pool();
@@ -108,9 +118,12 @@ class Daemon {
 
     ConsoleStdio stdio_ = Console::probe_stdio();  ///< first: before anything opens a file
     DaemonOptions opt_;
+    /// One daemon per storage root and outbox folder: taken first, released last.
+    std::vector<InstanceLock> locks_;
     boost::asio::io_context io_;
     boost::asio::signal_set signals_;
     boost::asio::steady_timer status_timer_;
+    boost::asio::steady_timer retention_timer_;
     TimePoint started_;
 
     std::unique_ptr<SimTower> sim_;
@@ -120,6 +133,13 @@ class Daemon {
     std::unique_ptr<Homing> homing_;
     std::vector<std::unique_ptr<Camera>> cameras_;
     std::map<std::string, bool> cameras_online_;
+    /// The start-up listing of the root: the reconcile and the retention index use it once.
+    std::map<std::string, std::vector<ListedFile>> startup_scan_;
+    std::unique_ptr<StorageRetention> retention_;  // before pool_: its workers call it
+    /// Set by a write that failed for want of space (the bytes it needed): capture is held
+    /// until a sweep sees room again. Control thread.
+    std::optional<std::uint64_t> disk_full_;
+    bool storage_checked_ = false;           ///< the first sweep (the min_free warning) is done
     std::unique_ptr<FrameDisplay> display_;  // --display; before pool_: outlives its workers
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;

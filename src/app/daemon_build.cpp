@@ -5,6 +5,7 @@
 // says otherwise.
 
 #include <boost/asio/post.hpp>
+#include <cerrno>
 #include <csignal>
 #include <filesystem>
 
@@ -22,12 +23,15 @@ Daemon::Daemon(DaemonOptions options)
     : opt_(std::move(options)),
       signals_(io_, SIGINT, SIGTERM),
       status_timer_(io_),
+      retention_timer_(io_),
       started_(Clock::now()),
       log_limiter_(std::chrono::minutes(1), 256) {
     create_storage_root();
+    lock_instance();  // before anything touches the root: temp files, journal, images
     if (opt_.sim) sim_ = std::make_unique<SimTower>(opt_.config);
     build_serial();
     build_capture();
+    build_storage();
     build_encoder_pool();
     build_broker();
     control_ = std::make_unique<OperatorControl>(operator_settings(opt_.config));
@@ -85,15 +89,25 @@ void Daemon::build_encoder_pool() {
         if (d) d->offer(f);
         boost::asio::post(io_, [this] { capture_->on_encoder_progress(); });
     };
-    // Threads: on_saved and on_failed run on an encoder worker and only post.
+    // Threads: every handler runs on an encoder worker; they only post, or call the
+    // thread-safe retention (which deletes on this worker, not on the control thread).
+    StorageRetention* retention = retention_.get();
     pool_ = std::make_unique<EncoderPool>(
         encoder_pool_settings(opt_.config, opt_.demo ? opt_.demo_file : std::string()),
         EncoderPool::Handlers{
-            [this](const SavedFrame& s) { boost::asio::post(io_, [this, s] { on_saved(s); }); },
+            [this, retention](const SavedFrame& s) {
+                retention->saved(s.camera, s.unix_ms, s.bytes);
+                boost::asio::post(io_, [this, s] { on_saved(s); });
+            },
             [this](const std::string& cam, const std::string& err) {
                 boost::asio::post(io_, [this, cam, err] { on_encode_failed(cam, err); });
             },
-            on_started});
+            on_started, [retention](std::uint64_t bytes) { retention->make_room(bytes); },
+            [this, retention](std::uint64_t bytes, int err) {
+                retention->abandoned(bytes);
+                if (err == ENOSPC || err == EDQUOT)
+                    boost::asio::post(io_, [this, bytes] { on_disk_full(bytes); });
+            }});
 }
 
 void Daemon::build_broker() {
@@ -103,7 +117,10 @@ void Daemon::build_broker() {
                                  on_control(leaf, p, r);
                              },
                              [this](bool up, const std::string& reason) { on_broker(up, reason); },
-                             [this](const std::string& error) { record_error(error); }},
+                             [this](const std::string& error) { record_error(error); },
+                             [this](const std::string& file, bool in_outbox) {
+                                 retention_->set_undelivered(file, in_outbox);
+                             }},
         paho_link_factory(io_));
     commands_ = std::make_unique<CommandHandler>(
         CommandHandler::Hooks{[this](const OperatorCommand& cmd, const std::string& source) {

@@ -114,10 +114,12 @@ std::optional<std::string> Daemon::run_homing() {
 }
 
 // With no camera online a cycle would move the gimbal and capture nothing: hold
-// capture (Status capture_held) until one comes online.
+// capture (Status capture_held) until one comes online. A full disk holds it too
+// (app/daemon_storage.cpp), until space is back.
 void Daemon::update_camera_hold() {
     const bool any = std::any_of(cameras_online_.begin(), cameras_online_.end(),
                                  [](const auto& cam) { return cam.second; });
+    if (disk_full_) return capture_->set_daemon_hold("disk full");
     capture_->set_daemon_hold(any ? "" : "no camera online");
 }
 

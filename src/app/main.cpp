@@ -1,6 +1,9 @@
 // firegimbal: the tower daemon. Exit codes (sysexits.h): 0 after SIGINT/SIGTERM,
 // EX_USAGE (64) for a bad flag, EX_CONFIG (78) for a bad configuration,
-// EX_SOFTWARE (70) for a bug.
+// EX_TEMPFAIL (75) when another daemon holds the storage root, the outbox folder
+// or the serial port (io/instance_lock.hpp), EX_SOFTWARE (70) for a bug.
+// --check-config takes no lock: it reads and writes nothing, and an operator runs
+// it against the file of a running daemon before restarting it.
 
 #include <spdlog/spdlog.h>
 #include <sysexits.h>
@@ -15,6 +18,7 @@
 #include "app/startup_check.hpp"
 #include "core/config_parser.hpp"
 #include "fg/version.hpp"
+#include "io/instance_lock.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
@@ -76,6 +80,9 @@ int main(int argc, char** argv) {
         fg::tune_malloc_for_large_frames();
         fg::Daemon daemon(std::move(opt));
         return daemon.run();
+    } catch (const fg::InstanceBusy& e) {  // another daemon has the root, outbox or port
+        std::cerr << "firegimbal: " << e.what() << "\n";
+        return EX_TEMPFAIL;
     } catch (const fg::ConfigError& e) {
         std::cerr << fg::stderr_error_prefix() << "firegimbal: configuration error: " << e.what()
                   << "\n";

@@ -8,11 +8,11 @@
 
 namespace fg {
 
-std::size_t announce_unannounced_files(BrokerSession& broker, const std::string& tower,
-                                       const std::filesystem::path& root) {
+std::size_t announce_unannounced_files(
+    BrokerSession& broker, const std::string& tower, const std::filesystem::path& root,
+    const std::map<std::string, std::vector<std::string>>& listing) {
     OutboxStore& journal = broker.journal();
-    const ReconcilePlan plan =
-        plan_recovered_events(journal.announced(), list_camera_folders(root));
+    const ReconcilePlan plan = plan_recovered_events(journal.announced(), listing);
     for (const auto& [camera, unix_ms] : plan.baselines) {
         if (auto err = journal.note_announced(camera, unix_ms); !err.empty())
             spdlog::warn("reconcile: camera {}: baseline not journaled: {}", camera, err);

@@ -9,7 +9,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace fg {
 
@@ -17,7 +19,10 @@ class BrokerSession;
 
 /// Publishes (through the outbox) a recovered CamEvent per unannounced file under root and
 /// records baselines for camera folders the journal does not know. Returns how many.
-std::size_t announce_unannounced_files(BrokerSession& broker, const std::string& tower,
-                                       const std::filesystem::path& root);
+/// `listing`: camera folder -> file names under root (io/saved_file_scan.hpp), listed once
+/// at start-up.
+std::size_t announce_unannounced_files(
+    BrokerSession& broker, const std::string& tower, const std::filesystem::path& root,
+    const std::map<std::string, std::vector<std::string>>& listing);
 
 }  // namespace fg

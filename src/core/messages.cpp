@@ -48,6 +48,9 @@ Json counters_json(const Counters& c) {
     j["backlog_waits"] = c.backlog_waits;
     j["backlog_waits_expired"] = c.backlog_waits_expired;
     j["backlog_wait_ms"] = c.backlog_wait_ms;
+    j["images_deleted"] = c.images_deleted;
+    j["bytes_deleted"] = c.bytes_deleted;
+    j["undelivered_deleted"] = c.undelivered_deleted;
     return j;
 }
 
@@ -157,6 +160,9 @@ std::string to_json(const StatusReport& s) {
     j["outbox_bytes"] = s.outbox_bytes;
     j["camera_counters"] = camera_counters_json(s.camera_counters);
     add_motion(s.motion, j);
+    j["storage"] = {{"used_mb", s.storage.used_mb},
+                    {"free_mb", or_null(s.storage.free_mb)},
+                    {"files", s.storage.files}};
     return dump(j);
 }
 

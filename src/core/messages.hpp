@@ -56,6 +56,17 @@ struct Counters {
     std::uint64_t backlog_waits = 0;
     std::uint64_t backlog_waits_expired = 0;
     std::uint64_t backlog_wait_ms = 0;
+    // Issue 10, storage retention (docs/operations.md "Storage retention and a full disk"):
+    std::uint64_t images_deleted = 0;       ///< images deleted by retention
+    std::uint64_t bytes_deleted = 0;        ///< their bytes
+    std::uint64_t undelivered_deleted = 0;  ///< of them, deleted while their CamEvent was queued
+};
+
+/// The storage root as Status reports it (issue 10): gauges, not counters.
+struct StorageGauges {
+    double used_mb = 0.0;           ///< MiB of images under the root (the retention index)
+    std::optional<double> free_mb;  ///< MiB free on its filesystem; null before the first check
+    std::size_t files = 0;          ///< images under the root
 };
 
 /// One camera's counters as Status reports them (issue 3, docs/cameras.md).
@@ -122,7 +133,8 @@ struct StatusReport {
     BrokerState broker;
     std::size_t outbox_bytes = 0;
     std::map<std::string, CameraCounters> camera_counters;  ///< issue 3: per camera
-    MotionStatus motion;  ///< issue 5: "sweep", "homing", "health", "capture_held"
+    MotionStatus motion;    ///< issue 5: "sweep", "homing", "health", "capture_held"
+    StorageGauges storage;  ///< issue 10: "storage"
 };
 
 std::string to_json(const StatusReport& s);

@@ -11,6 +11,9 @@ TowerConfig TowerConfig::simulated(const std::filesystem::path& storage, const s
     c.set("capture", "interval_s", 0LL).set("capture", "settle_frames", 0LL);
     c.set("capture", "trigger_spacing_ms", 50LL);
     c.set("storage", "root", storage.string());
+    // Retention's min_free_mb (default 1 GiB) would delete test images on a nearly full
+    // dev disk: tests that test retention set it themselves.
+    c.set("storage", "min_free_mb", 0LL);
     c.set("mqtt", "uri", uri).set("mqtt", "status_interval_s", 1LL);
     c.set("mqtt", "reconnect_max_s", 1LL);
     c.set("sim", "slew_deg_s", 180LL).set("sim", "accel_deg_s2", 720LL);

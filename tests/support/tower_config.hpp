@@ -20,7 +20,8 @@ class TowerConfig {
   public:
     /// Tower T01 on the simulator (--sim): back-to-back cycles without settle
     /// frames, triggers 50 ms apart, Status every second, reconnects within a
-    /// second, a gimbal slewing 180 deg/s, cameras RGB and NIR at 160x120.
+    /// second, a gimbal slewing 180 deg/s, cameras RGB and NIR at 160x120; no retention
+    /// ([storage] min_free_mb = 0, so a nearly full disk deletes nothing).
     static TowerConfig simulated(const std::filesystem::path& storage, const std::string& uri);
 
     TowerConfig& set(const std::string& section, const std::string& key, const std::string& value);

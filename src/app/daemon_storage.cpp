@@ -1,0 +1,136 @@
+// The daemon's storage side (issue 10; docs/operations.md "Storage retention
+// and a full disk", "One instance"): the instance locks, the retention index
+// and its timer, and the hold while the disk is full. Every method here runs on
+// the control thread; the handlers given to StorageRetention run on an encoder
+// worker or the retention thread and only post.
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <boost/asio/post.hpp>
+#include <filesystem>
+
+#include "app/daemon.hpp"
+#include "core/config_check.hpp"
+
+namespace fg {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr auto kRetentionSweep = std::chrono::seconds(5);
+constexpr std::uint64_t kMiB = 1024 * 1024;
+
+RetentionLimits retention_limits(const Config& c) {
+    return {static_cast<std::uint64_t>(c.storage.max_total_mb) * kMiB,
+            static_cast<std::uint64_t>(c.storage.min_free_mb) * kMiB,
+            static_cast<std::int64_t>(c.storage.max_age_days) * 24 * 3600 * 1000};
+}
+
+bool is_inside(const fs::path& folder, const fs::path& root) {
+    std::error_code ec;
+    const fs::path f = fs::weakly_canonical(folder, ec);
+    const fs::path r = fs::weakly_canonical(root, ec);
+    auto [ri, fi] = std::mismatch(r.begin(), r.end(), f.begin(), f.end());
+    return ri == r.end();
+}
+
+long long mib(std::uint64_t bytes) {
+    return static_cast<long long>(bytes / kMiB);
+}
+
+}  // namespace
+
+// The storage root's lock, and the outbox folder's when it lies outside the root
+// (inside it, the root's lock covers it). --check-config takes none (app/main.cpp).
+void Daemon::lock_instance() {
+    const Config& c = opt_.config;
+    try {
+        locks_.emplace_back(c.storage.root);
+    } catch (const InstanceBusy&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw ConfigError("[storage] root = '" + c.storage.root + "': " + e.what());
+    }
+    const std::string outbox = effective_outbox_dir(c);
+    if (is_inside(outbox, c.storage.root)) return;
+    try {
+        fs::create_directories(outbox);
+        locks_.emplace_back(outbox);
+    } catch (const InstanceBusy&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw ConfigError("[mqtt] outbox_dir = '" + outbox + "': " + e.what());
+    }
+}
+
+void Daemon::build_storage() {
+    const Config& c = opt_.config;
+    startup_scan_ = scan_camera_folders(c.storage.root);
+    retention_ = std::make_unique<StorageRetention>(
+        c.storage.root, retention_limits(c), startup_scan_,
+        StorageRetention::Handlers{
+            [this](const std::string& error) {
+                boost::asio::post(io_, [this, error] { record_error(error); });
+            },
+            [this](const StorageStats& stats) {
+                boost::asio::post(io_, [this, stats] { on_storage_swept(stats); });
+            }});
+}
+
+void Daemon::check_serial_claimed() {
+    if (auto why = serial_->held_elsewhere())
+        throw InstanceBusy("another firegimbal is running: serial " + *why +
+                           " (one daemon per serial port)");
+}
+
+// A write failed with ENOSPC or EDQUOT: every further frame would fail the same
+// way, so capture is held (Status capture_held "disk full") until a sweep sees room.
+void Daemon::on_disk_full(std::uint64_t bytes) {
+    const bool first = !disk_full_;
+    disk_full_ = std::max(disk_full_.value_or(0), bytes);
+    if (!first) return;
+    spdlog::warn(
+        "storage: disk full under {}: capture held until there is room again "
+        "(checked every {} s; MQTT, telemetry and Status go on)",
+        opt_.config.storage.root, kRetentionSweep.count());
+    update_camera_hold();  // the failure's own record_error (posted next) publishes Status
+}
+
+void Daemon::on_storage_swept(const StorageStats& stats) {
+    const std::uint64_t min_free = retention_limits(opt_.config).min_free_bytes;
+    if (!storage_checked_) {
+        storage_checked_ = true;
+        if (stats.free_bytes && *stats.free_bytes < min_free) {
+            spdlog::warn(
+                "storage: {} MiB free on the filesystem of {}, below [storage] "
+                "min_free_mb = {}: retention deletes the oldest images under {} (never "
+                "a camera's newest) until {} MiB are free; lower min_free_mb (0 = off) "
+                "if that is not wanted",
+                mib(*stats.free_bytes), opt_.config.storage.root, mib(min_free),
+                opt_.config.storage.root, mib(min_free));
+        }
+    }
+    if (!disk_full_) return;
+    // Room for a cycle (one frame per camera) and one more: resuming for a single frame
+    // would only fill the disk again at once.
+    const std::uint64_t wanted = *disk_full_ * (cameras_.size() + 1);
+    if (stats.free_bytes && *stats.free_bytes < wanted) return;
+    spdlog::info("storage: {} MiB free again under {}: capture resumes",
+                 stats.free_bytes ? mib(*stats.free_bytes) : -1, opt_.config.storage.root);
+    disk_full_.reset();
+    update_camera_hold();
+    publish_status();
+}
+
+void Daemon::arm_retention_timer() {
+    retention_timer_.expires_after(kRetentionSweep);
+    retention_timer_.async_wait([this](const boost::system::error_code& ec) {
+        if (ec) return;
+        retention_->request_sweep();
+        arm_retention_timer();
+    });
+}
+
+}  // namespace fg
