@@ -57,6 +57,7 @@ struct SerialLink::Impl {
     std::chrono::milliseconds backoff{0};
     std::optional<std::pair<bool, std::string>> reported;  // last on_state call
     std::optional<std::string> held_elsewhere;             // the last open found the port in use
+    bool exclusive = false;  // we set TIOCEXCL on the open port (cleared again at close)
     std::atomic<bool> open{false};
     std::atomic<std::uint64_t> opens{0};
     std::atomic<std::uint64_t> dropped{0};
@@ -182,7 +183,7 @@ bool SerialLink::Impl::claim_port(std::string& reason) {
         held_elsewhere = reason;
         return false;
     }
-    ::ioctl(fd, TIOCEXCL);  // best effort: not every device is a tty
+    exclusive = ::ioctl(fd, TIOCEXCL) == 0;  // best effort: not every device is a tty
     return true;
 }
 
@@ -199,6 +200,10 @@ void SerialLink::Impl::schedule_reopen() {
 void SerialLink::Impl::close_port() {
     open = false;
     error_code ignored;
+    // TIOCEXCL outlives this descriptor while anyone else holds the tty (a pty's other
+    // side, a getty): clear it, or our own reopen would be refused with EBUSY.
+    if (exclusive && port.is_open()) ::ioctl(port.native_handle(), TIOCNXCL);
+    exclusive = false;
     port.close(ignored);  // completes pending reads/writes with operation_aborted
     writing = false;
     dropped.fetch_add(writes.size());

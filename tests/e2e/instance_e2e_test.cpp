@@ -60,6 +60,16 @@ TEST_F(InstanceE2E, ASecondDaemonOnTheSameStorageRootExits75NamingTheLockAndTheF
     expect_first_keeps_capturing();
 }
 
+TEST_F(InstanceE2E, CheckConfigTakesNoLockSoItRunsBesideTheDaemon) {
+    tower_.start();
+    ASSERT_TRUE(wait_online(probe_)) << tower_.log();
+    Process check = Process::spawn(
+        {bin_path("firegimbal"), "--sim", "--check-config", "-c", tower_.config_path().string()},
+        second_log());
+    EXPECT_EQ(check.wait_exit(20s), 0) << read_file(second_log());
+    EXPECT_NE(read_file(second_log()).find("configuration OK"), std::string::npos);
+}
+
 TEST_F(InstanceE2E, ASecondDaemonOnTheSameSerialPortExits75NamingThePidAndTheFirstGoesOn) {
     const fs::path tty = dir_.path() / "ttySIM";
     Process sim = Process::spawn({bin_path("firegimbal-sim"), "--link", tty.string()},
