@@ -37,8 +37,8 @@
 #include "io/instance_lock.hpp"
 #include "io/saved_file_scan.hpp"
 #include "io/serial_link.hpp"
-#include "io/systemd_notifier.hpp"
 #include "io/storage_retention.hpp"
+#include "io/systemd_notifier.hpp"
 
 namespace fg {
 

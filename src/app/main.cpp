@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
         fg::Daemon daemon(std::move(opt));
         return daemon.run();
     } catch (const fg::InstanceBusy& e) {  // another daemon has the root, outbox or port
-        std::cerr << "firegimbal: " << e.what() << "\n";
+        std::cerr << fg::stderr_error_prefix() << "firegimbal: " << e.what() << "\n";
         return EX_TEMPFAIL;
     } catch (const fg::ConfigError& e) {
         std::cerr << fg::stderr_error_prefix() << "firegimbal: configuration error: " << e.what()
