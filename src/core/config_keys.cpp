@@ -243,12 +243,7 @@ std::vector<GlobalKey> build_global_keys() {
     for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
                       sweep_homing_health_keys(), mqtt_keys(), sim_keys()})
         all.insert(all.end(), part.begin(), part.end());
-    // After the other [storage] keys, so --help and the docs list the section once.
-    const auto storage_end = std::find_if(all.rbegin(), all.rend(), [](const GlobalKey& k) {
-                                 return k.section == "storage";
-                             }).base();
-    const auto retention = storage_retention_keys();
-    all.insert(storage_end, retention.begin(), retention.end());
+    insert_storage_retention_keys(all);
     return all;
 }
 

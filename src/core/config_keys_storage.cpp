@@ -1,5 +1,7 @@
 #include "core/config_keys_storage.hpp"
 
+#include <algorithm>
+
 #include "core/config_key_kinds.hpp"
 
 namespace fg::config {
@@ -23,6 +25,14 @@ std::vector<GlobalKey> storage_retention_keys() {
                          "keep forever"},
                         0, 36500, field(&S::max_age_days)),
     };
+}
+
+void insert_storage_retention_keys(std::vector<GlobalKey>& all) {
+    const auto last = std::find_if(all.rbegin(), all.rend(), [](const GlobalKey& k) {
+                          return k.section == "storage";
+                      }).base();
+    const auto keys = storage_retention_keys();
+    all.insert(last, keys.begin(), keys.end());
 }
 
 }  // namespace fg::config

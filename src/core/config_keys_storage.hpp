@@ -10,4 +10,8 @@ namespace fg::config {
 
 std::vector<GlobalKey> storage_retention_keys();
 
+/// Inserts them after the last [storage] key of `all`, so --help and the docs list the
+/// section once.
+void insert_storage_retention_keys(std::vector<GlobalKey>& all);
+
 }  // namespace fg::config

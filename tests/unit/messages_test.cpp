@@ -100,7 +100,8 @@ TEST(Messages, StatusFieldsInOrder) {
                              "telemetry",       "serial_open",  "cameras_online", "queue_depths",
                              "encoder_backlog", "outbox_depth", "counters",       "last_error",
                              "uptime_s",        "broker",       "outbox_bytes",   "camera_counters",
-                             "sweep",           "homing",       "health",         "capture_held"}));
+                             "sweep",           "homing",       "health",         "capture_held",
+                             "storage"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");
@@ -130,14 +131,33 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
     EXPECT_EQ(j["cameras_online"]["NIR"], false);
     EXPECT_EQ(j["queue_depths"]["RGB"], 2);
     EXPECT_EQ(j["queue_depths"]["NIR"], 0);
-    EXPECT_EQ(keys(j["counters"]),
-              (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
-                    "frames_failed", "events_published", "events_dropped", "cycles_completed",
-                    "cycles_aborted", "serial_reopens", "commands_refused",
-                    "journal_records_skipped", "serial_commands_dropped", "backlog_waits",
-                    "backlog_waits_expired", "backlog_wait_ms"}));
+    EXPECT_EQ(
+        keys(j["counters"]),
+        (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
+              "frames_failed", "events_published", "events_dropped", "cycles_completed",
+              "cycles_aborted", "serial_reopens", "commands_refused", "journal_records_skipped",
+              "serial_commands_dropped", "backlog_waits", "backlog_waits_expired",
+              "backlog_wait_ms", "images_deleted", "bytes_deleted", "undelivered_deleted"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
+}
+
+TEST(Messages, StatusStorageGaugesAndRetentionCounters) {
+    StatusReport s = sample_status();
+    s.counters.images_deleted = 7;
+    s.counters.bytes_deleted = 7000;
+    s.counters.undelivered_deleted = 1;
+    s.storage = {12.5, 900.25, 42};
+    const Json j = Json::parse(to_json(s));
+    EXPECT_EQ(keys(j["storage"]), (Keys{"used_mb", "free_mb", "files"}));
+    EXPECT_DOUBLE_EQ(j["storage"]["used_mb"].get<double>(), 12.5);
+    EXPECT_DOUBLE_EQ(j["storage"]["free_mb"].get<double>(), 900.25);
+    EXPECT_EQ(j["storage"]["files"], 42);
+    EXPECT_EQ(j["counters"]["images_deleted"], 7);
+    EXPECT_EQ(j["counters"]["bytes_deleted"], 7000);
+    EXPECT_EQ(j["counters"]["undelivered_deleted"], 1);
+    s.storage.free_mb.reset();  // before the first check
+    EXPECT_TRUE(Json::parse(to_json(s))["storage"]["free_mb"].is_null());
 }
 
 TEST(Messages, StatusNullsBeforeFirstTelemetryAndWithoutTarget) {
