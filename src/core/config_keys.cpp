@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config_key_kinds.hpp"
+#include "core/config_keys_storage.hpp"
 #include "core/sweep_plan.hpp"
 
 namespace fg::config {
@@ -242,6 +243,7 @@ std::vector<GlobalKey> build_global_keys() {
     for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
                       sweep_homing_health_keys(), mqtt_keys(), sim_keys()})
         all.insert(all.end(), part.begin(), part.end());
+    insert_storage_retention_keys(all);
     return all;
 }
 
