@@ -27,6 +27,9 @@ include(GNUInstallDirs)
 # The version every program prints and Status reports: a generated header
 # (fg/version.hpp), so a version bump rebuilds only the files that include it.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/fg/version.hpp @ONLY)
+# [clock] earliest defaults to the build date (string(TIMESTAMP) honours SOURCE_DATE_EPOCH).
+string(TIMESTAMP FG_BUILD_DATE "%Y-%m-%d" UTC)
+configure_file(cmake/build_date.hpp.in ${PROJECT_BINARY_DIR}/generated/fg/build_date.hpp @ONLY)
 add_library(fg_version INTERFACE)
 target_include_directories(fg_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 

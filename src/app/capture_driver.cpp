@@ -42,6 +42,14 @@ void CaptureDriver::capture_now() {
     execute(cycle_.capture_now(Clock::now()));
 }
 
+void CaptureDriver::reconfigure(CycleSettings settings, HealthSettings health) {
+    MotorHealth(health, Clock::now());  // throws for bad thresholds before the cycle changes
+    const Actions actions = cycle_.reconfigure(std::move(settings), Clock::now());
+    health_settings_ = health;
+    health_.reconfigure(health);
+    if (running_) execute(actions);
+}
+
 void CaptureDriver::set_homing_hold(bool held) {
     homing_hold_ = held;
     update_hold();

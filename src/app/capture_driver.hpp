@@ -60,6 +60,9 @@ class CaptureDriver {
     /// Homing holds capture from true to false (works before start()).
     void set_homing_hold(bool held);
     void set_rehome_on_recovery(bool on) { rehome_on_recovery_ = on; }
+    /// Live reload: the cycle's settings from its next cycle on, the health thresholds
+    /// from the next telemetry line on (both checked before anything changes).
+    void reconfigure(CycleSettings settings, HealthSettings health);
     /// A hold the daemon decides ("no camera online"); empty releases it. Works
     /// before start(). hold_reason() names homing and faults first.
     void set_daemon_hold(std::string reason);

@@ -43,6 +43,7 @@ CliOptions parse_cli(int argc, const char* const argv[]) {
         po::variables_map vm;
         po::store(po::command_line_parser(argc, argv).options(d).run(), vm);
         po::notify(vm);
+        o.log_level_given = vm.count("log-level") > 0 && !vm["log-level"].defaulted();
     } catch (const po::error& e) {
         throw UsageError(std::string(e.what()) + " (try --help)");
     }

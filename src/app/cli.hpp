@@ -17,6 +17,7 @@ struct CliOptions {
     bool sim = false;                    ///< --sim: simulated tower in process
     bool check_config = false;           ///< --check-config: validate and exit
     std::string log_level = "info";      ///< --log-level
+    bool log_level_given = false;  ///< --log-level was on the command line: wins over [log] level
     bool show_version = false;
     bool show_help = false;
     std::string help_text;  ///< filled for --help

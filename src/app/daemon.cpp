@@ -31,6 +31,7 @@ void Daemon::start() {
     spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", kVersion,
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
     announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root);
+    start_live();  // after reconcile: it seeds the file names from the journal
     broker_->start();
     serial_->start();
     const auto& jxl = opt_.config.jxl;
@@ -68,7 +69,9 @@ void Daemon::begin_capture() {
 std::vector<std::string> Daemon::trigger_all(const TriggerTag& tag) {
     std::vector<std::string> took;
     for (auto& cam : cameras_) {
-        if (cam->online() && cam->trigger(tag)) took.push_back(cam->name());
+        // The kept frame is the one saved: it gets its camera's next unique name.
+        const TriggerTag t = tag.keep ? name_kept(tag, cam->name()) : tag;
+        if (cam->online() && cam->trigger(t)) took.push_back(cam->name());
     }
     return took;
 }
@@ -113,6 +116,7 @@ void Daemon::on_saved(const SavedFrame& s) {
         e.height = opt_.demo_height;
     }
     e.cycle = s.cycle;
+    e.clock_trusted = s.clock_trusted;
     if (!s.warning.empty()) record_error("camera " + s.camera + ": saved, but " + s.warning);
     spdlog::debug("saved {} ({} bytes, heading {})", s.relative_path, s.bytes, e.heading);
     broker_->publish_event(e);
@@ -172,6 +176,7 @@ StatusReport Daemon::status() const {
     s.broker = broker_->broker_state();
     s.outbox_bytes = broker_->outbox_bytes();
     s.motion = motion_status();
+    s.live = live_;
     return s;
 }
 
@@ -183,7 +188,10 @@ void Daemon::arm_status_timer() {
     status_timer_.expires_after(ms_from_seconds(opt_.config.mqtt.status_interval_s));
     status_timer_.async_wait([this](const boost::system::error_code& ec) {
         if (ec) return;
-        publish_status();
+        // One report for both, so the metrics file and this Status agree.
+        const StatusReport report = status();
+        if (broker_) broker_->publish_status(to_json(report));
+        write_metrics(report);
         arm_status_timer();
     });
 }
@@ -199,6 +207,8 @@ void Daemon::shutdown() {
     homing_->cancel();
     console_->stop();
     status_timer_.cancel();
+    clock_timer_.cancel();
+    hup_.cancel();
     for (auto& cam : cameras_)  // in parallel: a hung camera does not delay the others
         cam->request_stop();
     for (auto& cam : cameras_)

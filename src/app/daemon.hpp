@@ -12,6 +12,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,13 +22,16 @@
 #include "app/broker_session.hpp"
 #include "app/capture_driver.hpp"
 #include "app/command_handler.hpp"
+#include "app/config_source.hpp"
 #include "app/console.hpp"
 #include "app/display.hpp"
 #include "app/homing.hpp"
 #include "app/loop_hang_hook.hpp"
 #include "app/service_reporter.hpp"
 #include "app/sim_tower.hpp"
+#include "core/clock_trust.hpp"
 #include "core/config.hpp"
+#include "core/file_naming.hpp"
 #include "core/messages.hpp"
 #include "core/operator_command.hpp"
 #include "core/operator_control.hpp"
@@ -48,6 +52,8 @@ struct DaemonOptions {
     std::uint32_t demo_width = 0;   ///< --demo: demo_file's displayed size, sent in CamEvents
     std::uint32_t demo_height = 0;  ///< (0: the frame's size)
     bool display = false;           ///< --display: a window shows each saved frame
+    /// SIGHUP: reads and checks the configuration again (app/config_source); empty: no reload.
+    std::function<CheckedConfig()> reload;
 };
 
 class Daemon {
@@ -105,6 +111,17 @@ class Daemon {
     void publish_status();
     void arm_status_timer();
     void shutdown();
+    // Issue 10 items 5-7 (app/daemon_live.cpp): clock trust and names, SIGHUP, metrics.
+    void start_live();
+    /// Re-reads the clock; a changed trust is logged and its hold update posted.
+    const ClockTrust& check_clock();
+    void arm_clock_timer();
+    /// The kept trigger's per-camera tag: a never-repeating name, the clock's trust.
+    TriggerTag name_kept(const TriggerTag& tag, const std::string& camera);
+    void wait_for_hup();
+    void reload_config();
+    void apply_live(const Config& next);
+    void write_metrics(const StatusReport& s);
 
     ConsoleStdio stdio_ = Console::probe_stdio();  ///< first: before anything opens a file
     DaemonOptions opt_;
@@ -137,6 +154,12 @@ class Daemon {
     std::string last_error_;
     KeyedRateLimiter log_limiter_;
     bool shutting_down_ = false;
+    // Issue 10 items 5-7.
+    boost::asio::signal_set hup_;
+    boost::asio::steady_timer clock_timer_;
+    ClockSettings clock_settings_;
+    FileNamer namer_;
+    LiveStatus live_;
 };
 
 }  // namespace fg

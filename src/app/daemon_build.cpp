@@ -23,7 +23,10 @@ Daemon::Daemon(DaemonOptions options)
       signals_(io_, SIGINT, SIGTERM),
       status_timer_(io_),
       started_(Clock::now()),
-      log_limiter_(std::chrono::minutes(1), 256) {
+      log_limiter_(std::chrono::minutes(1), 256),
+      hup_(io_, SIGHUP),
+      clock_timer_(io_),
+      clock_settings_(clock_settings(opt_.config)) {
     create_storage_root();
     if (opt_.sim) sim_ = std::make_unique<SimTower>(opt_.config);
     build_serial();

@@ -113,12 +113,15 @@ std::optional<std::string> Daemon::run_homing() {
     return error;
 }
 
-// With no camera online a cycle would move the gimbal and capture nothing: hold
-// capture (Status capture_held) until one comes online.
+// The holds the daemon decides (Status capture_held): an untrusted clock under
+// [clock] unsynced = hold (its files would be misnamed), and no camera online (a
+// cycle would move the gimbal and capture nothing).
 void Daemon::update_camera_hold() {
     const bool any = std::any_of(cameras_online_.begin(), cameras_online_.end(),
                                  [](const auto& cam) { return cam.second; });
-    capture_->set_daemon_hold(any ? "" : "no camera online");
+    std::string reason = clock_hold_reason(live_.clock);
+    if (reason.empty() && !any) reason = "no camera online";
+    capture_->set_daemon_hold(std::move(reason));
 }
 
 }  // namespace fg

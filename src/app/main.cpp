@@ -8,25 +8,25 @@
 #include <iostream>
 
 #include "app/cli.hpp"
-#include "app/config_file.hpp"
+#include "app/config_source.hpp"
 #include "app/daemon.hpp"
 #include "app/demo_asset.hpp"
 #include "app/logging.hpp"
-#include "app/startup_check.hpp"
 #include "core/config_parser.hpp"
 #include "fg/version.hpp"
 #include "io/malloc_tuning.hpp"
 
 namespace {
 
-fg::LoadedConfig load(const fg::CliOptions& cli) {
-    if (cli.config_path.empty()) return fg::default_config(cli.overrides);
-    return fg::load_config_file(cli.config_path, cli.overrides);
-}
-
 fg::DaemonOptions daemon_options(const fg::CliOptions& cli, fg::Config config) {
-    fg::DaemonOptions opt{std::move(config), cli.sim, cli.init, cli.demo, {}};
+    fg::DaemonOptions opt;
+    opt.config = std::move(config);
+    opt.sim = cli.sim;
+    opt.init = cli.init;
+    opt.demo = cli.demo;
     opt.display = cli.display;
+    // SIGHUP: the same file, overrides and checks as now (app/config_source).
+    opt.reload = [cli] { return fg::read_checked_config(cli, fg::RunContext{.sim = cli.sim}); };
     if (cli.demo) {  // a missing bundled image fails start-up (docs/demo-and-display.md)
         const fg::DemoAsset asset = fg::find_demo_asset();
         opt.demo_file = asset.path.string();
@@ -63,16 +63,15 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        fg::LoadedConfig loaded = load(cli);
         // The one validation path: --check-config refuses exactly what start-up would.
-        const auto problems = fg::startup_problems(loaded, fg::RunContext{.sim = cli.sim});
-        if (!problems.empty()) return refuse(problems);
-        fg::DaemonOptions opt = daemon_options(cli, std::move(loaded.config));
+        fg::CheckedConfig checked = fg::read_checked_config(cli, fg::RunContext{.sim = cli.sim});
+        if (!checked.problems.empty()) return refuse(checked.problems);
+        fg::DaemonOptions opt = daemon_options(cli, std::move(checked.loaded->config));
         if (cli.check_config) {
             std::cout << "configuration OK\n";
             return 0;
         }
-        fg::setup_logging(cli.log_level);
+        fg::setup_logging(opt.config.log.level);
         fg::tune_malloc_for_large_frames();
         fg::Daemon daemon(std::move(opt));
         return daemon.run();

@@ -7,3 +7,5 @@ target_include_directories(fg_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::INIH)
 # boost/crc.hpp (core/outbox_journal_codec.cpp): header-only.
 target_link_libraries(fg_core PRIVATE Boost::headers)
+# fg/build_date.hpp: the default of [clock] earliest (core/config_keys_live.cpp).
+target_link_libraries(fg_core PRIVATE fg_version)

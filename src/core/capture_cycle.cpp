@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/cycle_messages.hpp"
 #include "core/heading.hpp"
 #include "core/heading_spread.hpp"
 
@@ -10,12 +11,6 @@ namespace fg {
 namespace {
 
 constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
-
-std::string describe(ControlMode mode, const std::optional<double>& target) {
-    std::string s = to_string(mode);
-    if (mode == ControlMode::Point && target) s += " " + format_deg(*target) + " deg";
-    return s;
-}
 
 }  // namespace
 
@@ -104,7 +99,7 @@ void CaptureCycle::change_mode(ControlMode mode, std::optional<double> target_de
             break;
         case Phase::Stopping:
             abort_cycle("interrupted before the gimbal stopped: control changed to " +
-                            describe(mode_, target_),
+                            describe_mode(mode_, target_),
                         out);
             next_start_ = run ? std::optional<TimePoint>(now) : std::nullopt;
             run_next_at_once_ = false;  // the new cycle is the one a capture asked for
@@ -239,7 +234,33 @@ bool CaptureCycle::try_start(TimePoint now, Actions& out) {
     return true;
 }
 
+Actions CaptureCycle::reconfigure(CycleSettings settings, TimePoint now) {
+    CycleSettings checked = validated_cycle_settings(settings);
+    (void)SweepPlan(checked.plan);  // throws for a bad plan before anything changed
+    pending_ = std::move(checked);
+    Actions out;
+    if (phase_ == Phase::Waiting) {
+        apply_pending();
+        // The interval is start to start: re-time the waiting cycle with the new one.
+        if (next_start_ && cycle_ > 0 && !run_next_at_once_)
+            next_start_ = std::max(now, cycle_started_ + s_.interval);
+    }
+    advance(now, out);
+    return out;
+}
+
+void CaptureCycle::apply_pending() {
+    if (!pending_) return;
+    if (!(pending_->plan == s_.plan)) {
+        plan_ = SweepPlan(pending_->plan);
+        arrived_at_.reset();
+    }
+    s_ = std::move(*pending_);
+    pending_.reset();
+}
+
 void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
+    apply_pending();
     ++cycle_;
     phase_ = Phase::Stopping;
     next_start_.reset();
@@ -287,7 +308,7 @@ bool CaptureCycle::next_leg(TimePoint now, Actions& out) {
 
 bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
     if (now >= stop_requested_ + s_.stop_timeout) {
-        abort_cycle(timeout_reason(), out, true);
+        abort_cycle(stop_timeout_reason(s_.stop_timeout, samples_.empty(), last_), out, true);
         if (cycle_mode_ == ControlMode::Sweep) {
             plan_.skip();  // an unreachable heading must not stall the whole sweep
             arrived_at_.reset();
@@ -381,18 +402,6 @@ void CaptureCycle::end_cycle(TimePoint now, std::optional<TimePoint> due) {
     } else {
         next_start_ = due.value_or(std::max(now, cycle_started_ + s_.interval));
     }
-}
-
-std::string CaptureCycle::timeout_reason() const {
-    std::string r = "stop timeout: gimbal not stationary " +
-                    std::to_string(s_.stop_timeout.count()) + " ms after the stop request";
-    if (samples_.empty() || !last_) {
-        r += " (no telemetry since the stop request";
-        if (last_) r += "; last heading " + format_deg(last_->hdg) + " deg";
-        return r + ")";
-    }
-    return r + " (last heading " + format_deg(last_->hdg) +
-           " deg, is_moving=" + std::to_string(last_->is_moving) + ")";
 }
 
 }  // namespace fg

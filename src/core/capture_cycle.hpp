@@ -118,6 +118,11 @@ class CaptureCycle {
     /// the plan are kept. Release (false): the next cycle starts at once (unless paused).
     Actions set_hold(bool held, const std::string& reason, TimePoint now);
 
+    /// Live reload (SIGHUP): `settings` apply from the next cycle on (now, when none
+    /// runs); a changed sweep plan starts again at its first stop. Throws like the
+    /// constructor, before changing anything.
+    Actions reconfigure(CycleSettings settings, TimePoint now);
+
     Phase phase() const { return phase_; }
     ControlMode mode() const { return mode_; }
     std::optional<double> target() const { return target_; }
@@ -150,7 +155,6 @@ class CaptureCycle {
     void abort_cycle(std::string reason, Actions& out, bool stop_timeout = false);
     bool can_start() const;
     bool stationary() const;
-    std::string timeout_reason() const;
 
     CycleSettings s_;
     Phase phase_ = Phase::Waiting;
@@ -173,9 +177,11 @@ class CaptureCycle {
     std::deque<double> legs_;                      // kd targets still to send, front = current
     bool held_ = false;
     std::optional<TimePoint> resume_at_;
-    std::optional<TimePoint> arrived_at_;  // first rest at the current plan stop (dwell)
-    KeptFrameWait kept_;                   // Collecting: the kept frames still awaited
-    BacklogWait backlog_;                  // Waiting: a due cycle held by the encoders
+    std::optional<TimePoint> arrived_at_;   // first rest at the current plan stop (dwell)
+    KeptFrameWait kept_;                    // Collecting: the kept frames still awaited
+    BacklogWait backlog_;                   // Waiting: a due cycle held by the encoders
+    std::optional<CycleSettings> pending_;  // reconfigure() mid-cycle: for the next one
+    void apply_pending();
 };
 
 }  // namespace fg

@@ -48,7 +48,11 @@ struct CameraConfig {
     int frame_retries = 2;       ///< frame_retries, [0, 10], 2: re-triggers of a bad kept frame
     bool discovery = false;      ///< discovery = true|false, false: allow id lookup by discovery
     double reopen_max_s = 10.0;  ///< reopen_max_s, s [0.1, 600], 10: reopen backoff cap
+    bool operator==(const CameraConfig&) const = default;  ///< reload: a camera changed
 };
+
+/// [clock] unsynced: what capture does while the wall clock is not trusted.
+enum class ClockPolicy { Hold, Flag };
 
 struct Config {
     struct Tower {
@@ -165,6 +169,20 @@ struct Config {
     } sim;
 
     std::vector<CameraConfig> cameras;  ///< [camera.NAME] sections, 0..4
+
+    // Issue 10 items 5-7 (core/config_keys_live.cpp, docs/operations.md).
+    struct Clock {
+        /// [clock] earliest: days since 1970 (written YYYY-MM-DD); unset = the build date
+        std::optional<std::int64_t> earliest_day;
+        ClockPolicy unsynced = ClockPolicy::Hold;  ///< [clock] unsynced: hold|flag, hold
+        bool require_sync = false;                 ///< [clock] require_sync: true|false, false
+    } clock;
+    struct Metrics {
+        std::string textfile;  ///< [metrics] textfile: path; empty = off
+    } metrics;
+    struct Log {
+        std::string level = "info";  ///< [log] level: trace|debug|info|warn|error|critical|off
+    } log;
 };
 
 /// A configuration error: names the key, the line and what is allowed (exit 78).

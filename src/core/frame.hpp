@@ -21,10 +21,11 @@ inline int channels(PixelFormat f) {
 /// Why a camera was asked for a frame. Settle frames (keep == false) are dropped.
 struct TriggerTag {
     std::uint64_t cycle = 0;
-    int index = 0;             ///< 0-based position in the cycle's trigger sequence
-    bool keep = false;         ///< the last trigger of the cycle: the frame that is saved
-    double heading_deg = 0.0;  ///< gimbal heading at trigger time
-    UnixMs unix_ms = 0;        ///< wall clock at trigger time: the file's name
+    int index = 0;              ///< 0-based position in the cycle's trigger sequence
+    bool keep = false;          ///< the last trigger of the cycle: the frame that is saved
+    double heading_deg = 0.0;   ///< gimbal heading at trigger time
+    UnixMs unix_ms = 0;         ///< wall clock at trigger time: the file's name
+    bool clock_trusted = true;  ///< false: the wall clock was not trusted (core/clock_trust)
 };
 
 /// An owned image: the encoder queue holds these, never a camera's buffer.

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/live_status_json.hpp"
+
 namespace fg {
 
 namespace {
@@ -135,6 +137,7 @@ std::string to_json(const CamEvent& e) {
     j["id"] = e.id;
     j["seq"] = e.seq;
     if (e.recovered) j["recovered"] = true;
+    if (!e.clock_trusted) j["clock_trusted"] = false;
     return dump(j);
 }
 
@@ -157,6 +160,7 @@ std::string to_json(const StatusReport& s) {
     j["outbox_bytes"] = s.outbox_bytes;
     j["camera_counters"] = camera_counters_json(s.camera_counters);
     add_motion(s.motion, j);
+    add_live_status(s.live, j);
     return dump(j);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/live_status.hpp"
 #include "core/telemetry.hpp"
 #include "core/time.hpp"
 
@@ -29,6 +30,9 @@ struct CamEvent {
     /// Issue 9: announced at start-up for a file saved before a crash whose CamEvent was
     /// never journaled; heading is then kRecoveredHeading and cycle 0. JSON only when true.
     bool recovered = false;
+    /// Issue 10: false when the wall clock was not trusted at the trigger ([clock]
+    /// unsynced = flag). JSON `"clock_trusted": false` only when false.
+    bool clock_trusted = true;
 };
 
 /// The heading of a recovered CamEvent: unknown (the trigger's heading was never stored).
@@ -123,6 +127,7 @@ struct StatusReport {
     std::size_t outbox_bytes = 0;
     std::map<std::string, CameraCounters> camera_counters;  ///< issue 3: per camera
     MotionStatus motion;  ///< issue 5: "sweep", "homing", "health", "capture_held"
+    LiveStatus live;      ///< issue 10: "clock", "reload", "metrics"
 };
 
 std::string to_json(const StatusReport& s);

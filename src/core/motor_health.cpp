@@ -57,6 +57,10 @@ MotorHealth::MotorHealth(HealthSettings settings, TimePoint now) : s_(settings),
     }
 }
 
+void MotorHealth::reconfigure(HealthSettings settings) {
+    s_ = MotorHealth(settings, last_line_).s_;  // the constructor's one check
+}
+
 HealthEvents MotorHealth::on_telemetry(const MotorTelemetry& t, TimePoint now) {
     HealthEvents out;
     last_line_ = now;

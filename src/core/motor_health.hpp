@@ -76,6 +76,10 @@ class MotorHealth {
     HealthEvents on_stop_timeout(const std::string& reason, TimePoint now);
     /// Checks staleness; idempotent.
     HealthEvents on_tick(TimePoint now);
+    /// Live reload: new thresholds from the next telemetry line on; active faults and
+    /// warnings stay until a line judged by the new thresholds clears them. Throws like
+    /// the constructor.
+    void reconfigure(HealthSettings settings);
     /// When the telemetry goes stale unless a line arrives first; nullopt once stale.
     std::optional<TimePoint> next_deadline() const;
 

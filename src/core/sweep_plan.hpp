@@ -27,6 +27,7 @@ struct SweepPlanSettings {
     std::vector<SweepStop> stops;  ///< headings plan: at least one
     double dwell_s = 0.0;          ///< default dwell, s >= 0
     int captures = 1;              ///< default captures per stop, >= 1
+    bool operator==(const SweepPlanSettings&) const = default;
 };
 
 class SweepPlan {

@@ -73,7 +73,8 @@ struct EncoderPool::Impl {
     Impl(EncoderPoolSettings s, Handlers h)
         : settings(checked(std::move(s))),
           handlers(std::move(h)),
-          queue(static_cast<std::size_t>(settings.queue_depth)) {}
+          queue(static_cast<std::size_t>(settings.queue_depth)),
+          jxl(settings.jxl) {}
 
     std::optional<Frame> next_frame();
     void run_worker(JxlFrameEncoder& encoder);
@@ -90,6 +91,7 @@ struct EncoderPool::Impl {
     std::condition_variable cv;
     FrameQueue queue;     // guarded by mu
     bool closed = false;  // guarded by mu
+    JxlSettings jxl;      // guarded by mu: settings.jxl, or what set_jxl made it
     std::atomic<std::uint64_t> saved{0};
     std::atomic<std::uint64_t> failed{0};
 
@@ -121,7 +123,12 @@ void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder) {
         return fail(frame.camera, err);
     }
     if (!demo_bytes.empty()) return write(frame, demo_bytes);
-    EncodeResult encoded = encoder.encode(frame, settings.jxl);
+    JxlSettings current;
+    {
+        std::lock_guard lock(mu);  // set_jxl may change it from the control thread
+        current = jxl;
+    }
+    EncodeResult encoded = encoder.encode(frame, current);
     if (!encoded.ok()) return fail(frame.camera, encoded.error);
     write(frame, encoded.bytes);
 }
@@ -139,6 +146,7 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
         SavedFrame saved_frame{frame.camera,    unix_ms,     frame.tag.heading_deg,
                                frame.tag.cycle, relative,    bytes.size(),
                                size.width,      size.height, out.warning};
+        saved_frame.clock_trusted = frame.tag.clock_trusted;
         ++saved;
         if (handlers.on_saved) handlers.on_saved(saved_frame);
         return;
@@ -214,6 +222,11 @@ std::uint64_t EncoderPool::frames_saved() const {
 
 std::uint64_t EncoderPool::frames_failed() const {
     return impl_->failed.load();
+}
+
+void EncoderPool::set_jxl(JxlSettings jxl) {
+    std::lock_guard lock(impl_->mu);
+    impl_->jxl = jxl;
 }
 
 std::map<std::string, std::size_t> EncoderPool::queue_depths() const {

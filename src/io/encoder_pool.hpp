@@ -37,6 +37,7 @@ struct SavedFrame {
     std::uint32_t height = 0;
     /// Saved, but a folder fsync failed: the entry may not survive a power cut. Empty: none.
     std::string warning;
+    bool clock_trusted = true;  ///< the trigger's TriggerTag::clock_trusted
 };
 
 struct EncoderPoolSettings {
@@ -78,6 +79,8 @@ class EncoderPool {
     std::uint64_t frames_dropped() const;  ///< queue overflow (oldest dropped)
     std::uint64_t frames_saved() const;    ///< files written and reported with on_saved
     std::uint64_t frames_failed() const;   ///< encode or write errors reported with on_failed
+    /// Live reload: frames a worker takes from now on are encoded with `jxl`. Any thread.
+    void set_jxl(JxlSettings jxl);
     std::map<std::string, std::size_t> queue_depths() const;
 
   private:

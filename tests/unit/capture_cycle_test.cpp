@@ -656,3 +656,59 @@ TEST(CaptureCycleTimeline, TenMinutesDrivenByDeadlinesMatchOneMillisecondPolling
 
 }  // namespace
 }  // namespace fg
+
+namespace fg {
+namespace {
+
+// Live reload (SIGHUP): core/capture_cycle reconfigure().
+TEST(CaptureCycleReload, ANewIntervalWhileWaitingRetimesTheNextCycleFromTheLastStart) {
+    CaptureCycle cc(settings());
+    cc.start(ControlMode::Sweep, std::nullopt, at(0));
+    feed(cc, 200, 3, 30.0, 1);
+    EXPECT_EQ(tick_through(cc, 1500).back(), "1500 fin 1");
+    EXPECT_EQ(cc.next_deadline(), at(10000));
+    CycleSettings s = settings();
+    s.interval = Millis(3000);
+    EXPECT_TRUE(cc.reconfigure(s, at(2000)).empty());
+    EXPECT_EQ(cc.next_deadline(), at(3000));
+    EXPECT_EQ(names(cc.on_tick(at(3000))), Strings{"p"});
+}
+
+TEST(CaptureCycleReload, NewSettleFramesMidCycleApplyFromTheNextCycle) {
+    CaptureCycle cc(settings());
+    cc.start(ControlMode::Sweep, std::nullopt, at(0));
+    CycleSettings s = settings();
+    s.settle_frames = 0;
+    cc.reconfigure(s, at(100));  // Stopping: this cycle keeps its 3 settle frames
+    feed(cc, 200, 3, 30.0, 1);
+    EXPECT_EQ(tick_through(cc, 9000), (Strings{"700 trig 1/1 30.00", "1100 trig 1/2 30.00",
+                                               "1500 keep 1/3 30.00", "1500 fin 1"}));
+    cc.on_tick(at(10000));
+    EXPECT_EQ(feed(cc, 10200, 3, 30.0, 1), (Strings{"10300 keep 2/0 30.00", "10300 fin 2"}));
+}
+
+TEST(CaptureCycleReload, AChangedSweepPlanStartsAtItsFirstStop) {
+    CycleSettings s = settings();
+    s.plan.kind = SweepKind::Headings;
+    s.plan.stops = {SweepStop{90.0, {}, {}}, SweepStop{180.0, {}, {}}};
+    CaptureCycle cc(s);
+    EXPECT_EQ(names(cc.start(ControlMode::Sweep, std::nullopt, at(0))), Strings{"kd90.00"});
+    s.plan.stops = {SweepStop{45.0, {}, {}}};
+    cc.reconfigure(s, at(50));
+    EXPECT_EQ(cc.goal(), 90.0);  // the running cycle finishes where it was sent
+    feed(cc, 200, 3, 90.0, 1);
+    tick_through(cc, 9000);
+    EXPECT_EQ(names(cc.on_tick(at(10000))), Strings{"kd45.00"});
+}
+
+TEST(CaptureCycleReload, InvalidSettingsAreRefusedAndChangeNothing) {
+    CaptureCycle cc(settings());
+    cc.start(ControlMode::Sweep, std::nullopt, at(0));
+    CycleSettings s = settings();
+    s.plan.kind = SweepKind::Headings;  // no stops
+    EXPECT_THROW(cc.reconfigure(s, at(10)), std::invalid_argument);
+    EXPECT_EQ(cc.settings().plan.kind, SweepKind::Firmware);
+}
+
+}  // namespace
+}  // namespace fg

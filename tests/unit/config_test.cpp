@@ -148,6 +148,11 @@ const std::vector<BadValue> kBadValues = {
     {"mqtt", "verify_hostname", "yes"},
     {"mqtt", "command_max_age_s", "-1"},
     {"mqtt", "command_max_age_s", "86401"},
+    {"clock", "earliest", "2026-13-01"},
+    {"clock", "earliest", "1969-12-31"},
+    {"clock", "unsynced", "maybe"},
+    {"clock", "require_sync", "yes"},
+    {"log", "level", "verbose"},
     {"motion", "travel", "sideways"},
     {"motion", "limit_min_deg", "360"},
     {"motion", "limit_max_deg", "-1"},
@@ -170,7 +175,8 @@ const std::vector<BadValue> kBadValues = {
 };
 const std::set<std::string> kFreeText = {
     "mqtt.client_id",        "mqtt.username",   "mqtt.password_file", "mqtt.ca_file",
-    "camera.NAME.device_id", "mqtt.outbox_dir", "mqtt.cert_file",     "mqtt.key_file"};
+    "camera.NAME.device_id", "mqtt.outbox_dir", "mqtt.cert_file",     "mqtt.key_file",
+    "metrics.textfile"};
 
 TEST(Config, EveryKeyHasARangeCaseOrIsFreeText) {
     std::set<std::string> covered = kFreeText;
