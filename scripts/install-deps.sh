@@ -16,6 +16,7 @@ systemd lintian dpkg-dev groff-base
 mosquitto mosquitto-clients
 iproute2 procps util-linux openssl
 libopencv-core-dev libopencv-imgproc-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils
+faketime prometheus
 "
 
 missing=""
@@ -42,3 +43,14 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 # shellcheck disable=SC2086
 apt-get install -y -q --no-install-recommends $missing
+
+# prometheus is here only for /usr/bin/promtool (tests/e2e/reload_metrics_e2e_test).
+# On a machine running systemd its package enables and starts a server on :9090;
+# when this script installed it, stop and disable that server again.
+case "$missing" in
+    *" prometheus"*)
+        if [ -d /run/systemd/system ]; then
+            systemctl disable --now prometheus.service >/dev/null 2>&1 || true
+        fi
+        ;;
+esac

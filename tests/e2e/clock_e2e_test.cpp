@@ -35,16 +35,14 @@ class ClockE2E : public TowerTest {
         ScopedEnv monotonic("DONT_FAKE_MONOTONIC", std::string("1"));
         tower_.start();
     }
-    // Waits until `camera` has `count` more CamEvents than `seen`; returns all of its.
+    // The names of `camera`'s CamEvents since the probe was cleared, once it has `count`
+    // (the probe shows each message to the predicate once, in order).
     std::vector<std::int64_t> names_of(const std::string& camera, std::size_t count) {
         std::vector<std::int64_t> out;
         wait_event(
             probe_,
-            [&](const Json&) {
-                out.clear();
-                for (const Json& e : events(probe_))
-                    if (e.at("camera") == camera)
-                        out.push_back(e.at("timestamp").get<std::int64_t>());
+            [&](const Json& e) {
+                if (e.at("camera") == camera) out.push_back(e.at("timestamp").get<std::int64_t>());
                 return out.size() >= count;
             },
             30s);
