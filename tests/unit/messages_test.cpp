@@ -55,6 +55,14 @@ TEST(Messages, ARecoveredCamEventEndsWithRecoveredTrueAndOthersCarryNoSuchField)
     EXPECT_EQ(to_json(sample_event()).find("recovered"), std::string::npos);
 }
 
+TEST(Messages, ACamEventTakenOnAnUntrustedClockEndsWithClockTrustedFalse) {
+    CamEvent e = sample_event();
+    e.clock_trusted = false;
+    const std::string json = to_json(e);
+    EXPECT_TRUE(json.ends_with(R"("seq":42,"clock_trusted":false})")) << json;
+    EXPECT_EQ(to_json(sample_event()).find("clock_trusted"), std::string::npos);
+}
+
 TEST(Messages, CamEventFieldTypes) {
     const Json j = Json::parse(to_json(sample_event()));
     EXPECT_TRUE(j["heading"].is_number_integer());
@@ -100,7 +108,8 @@ TEST(Messages, StatusFieldsInOrder) {
                              "telemetry",       "serial_open",  "cameras_online", "queue_depths",
                              "encoder_backlog", "outbox_depth", "counters",       "last_error",
                              "uptime_s",        "broker",       "outbox_bytes",   "camera_counters",
-                             "sweep",           "homing",       "health",         "capture_held"}));
+                             "sweep",           "homing",       "health",         "capture_held",
+                             "clock",           "reload",       "metrics"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");
@@ -109,6 +118,27 @@ TEST(Messages, StatusFieldsInOrder) {
     EXPECT_EQ(j["outbox_depth"], 5);
     EXPECT_EQ(j["last_error"], "camera NIR lost");
     EXPECT_DOUBLE_EQ(j["uptime_s"].get<double>(), 12.5);
+}
+
+TEST(Messages, StatusShowsTheClocksTrustReloadAndMetricsState) {
+    StatusReport s = sample_status();
+    s.live.clock.trusted = false;
+    s.live.clock.reason = "wall clock reads 1970-01-02, before [clock] earliest 2026-01-01";
+    s.live.clock.earliest_ms = 20454LL * 86'400'000;
+    s.live.reload.failures = 1;
+    s.live.reload.last_error = "t.ini:3: bad";
+    s.live.reload.restart_needed = {"serial.device"};
+    const Json j = Json::parse(to_json(s));
+    EXPECT_EQ(j["clock"]["trusted"], false);
+    EXPECT_EQ(j["clock"]["reason"], s.live.clock.reason);
+    EXPECT_TRUE(j["clock"]["synced"].is_null());
+    EXPECT_EQ(j["clock"]["unsynced"], "hold");
+    EXPECT_EQ(j["clock"]["earliest"], "2026-01-01");
+    EXPECT_EQ(j["reload"]["failures"], 1);
+    EXPECT_EQ(j["reload"]["last_error"], "t.ini:3: bad");
+    EXPECT_EQ(j["reload"]["restart_needed"], Json::array({"serial.device"}));
+    EXPECT_TRUE(j["reload"]["last_at"].is_null());
+    EXPECT_TRUE(j["metrics"]["last_error"].is_null());
 }
 
 TEST(Messages, StatusTelemetryUsesProtocolNames) {
