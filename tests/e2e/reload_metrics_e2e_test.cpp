@@ -131,5 +131,20 @@ TEST_F(MetricsE2E, TheTextfilePassesPromtoolAndMatchesTheStatusPublishedWithIt) 
     tower_.stop();
 }
 
+TEST_F(MetricsE2E, AnUnwritableTextfileIsAStatusErrorAndCaptureGoesOn) {
+    const auto blocker = dir_.path() / "not-a-folder";
+    write_file(blocker, "x");
+    tower_.config().set("metrics", "textfile", (blocker / "firegimbal.prom").string());
+    tower_.start();
+    auto s = wait_status(
+        probe_, [](const Json& j) { return !j.at("metrics").at("last_error").is_null(); }, 15s);
+    ASSERT_TRUE(s) << tower_.log();
+    const std::string error = s->at("metrics").at("last_error").get<std::string>();
+    EXPECT_NE(error.find(blocker.string()), std::string::npos) << error;
+    EXPECT_TRUE(wait_event(probe_, [](const Json&) { return true; })) << tower_.log();
+    EXPECT_EQ(read_file(blocker), "x");
+    tower_.stop();
+}
+
 }  // namespace
 }  // namespace fg::test
