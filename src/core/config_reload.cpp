@@ -26,8 +26,8 @@ struct Row {
                                                              from) { to.field = from.field; } \
     }
 
-const std::vector<Row>& rows() {
-    static const std::vector<Row> table = {
+std::vector<Row> tower_serial_motion_capture_rows() {
+    return {
         FG_ROW(tower, name, tower.name, Restart),
         FG_ROW(serial, device, serial.device, Restart),
         FG_ROW(serial, baud, serial.baud, Restart),
@@ -46,6 +46,11 @@ const std::vector<Row>& rows() {
         // The start-up mode: at run time the operator's ControlCode / point decide.
         FG_ROW(capture, control_code, capture.control_code, Restart),
         FG_ROW(capture, target_heading, capture.target_heading, Restart),
+    };
+}
+
+std::vector<Row> storage_jxl_sweep_health_rows() {
+    return {
         FG_ROW(storage, root, storage.root, Restart),
         FG_ROW(storage, queue_depth, storage.queue_depth, Restart),
         FG_ROW(jxl, distance, jxl.distance, Live),
@@ -68,6 +73,11 @@ const std::vector<Row>& rows() {
         FG_ROW(health, temp_max_c, health.temp_max_c, Live),
         FG_ROW(health, humid_max_pct, health.humid_max_pct, Live),
         FG_ROW(health, fan_max_pwm, health.fan_max_pwm, Live),
+    };
+}
+
+std::vector<Row> mqtt_sim_live_rows() {
+    return {
         FG_ROW(mqtt, uri, mqtt.uris, Restart),
         FG_ROW(mqtt, client_id, mqtt.client_id, Restart),
         FG_ROW(mqtt, username, mqtt.username, Restart),
@@ -98,6 +108,16 @@ const std::vector<Row>& rows() {
         FG_ROW(metrics, textfile, metrics.textfile, Live),
         FG_ROW(log, level, log.level, Live),
     };
+}
+
+const std::vector<Row>& rows() {
+    static const std::vector<Row> table = [] {
+        std::vector<Row> all;
+        for (auto part : {tower_serial_motion_capture_rows(), storage_jxl_sweep_health_rows(),
+                          mqtt_sim_live_rows()})
+            all.insert(all.end(), part.begin(), part.end());
+        return all;
+    }();
     return table;
 }
 

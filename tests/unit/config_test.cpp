@@ -174,9 +174,9 @@ const std::vector<BadValue> kBadValues = {
     {"health", "fan_max_pwm", "-1"},
 };
 const std::set<std::string> kFreeText = {
-    "mqtt.client_id",        "mqtt.username",   "mqtt.password_file", "mqtt.ca_file",
-    "camera.NAME.device_id", "mqtt.outbox_dir", "mqtt.cert_file",     "mqtt.key_file",
-    "metrics.textfile"};
+    "mqtt.client_id", "mqtt.username",         "mqtt.password_file",
+    "mqtt.ca_file",   "camera.NAME.device_id", "mqtt.outbox_dir",
+    "mqtt.cert_file", "mqtt.key_file",         "metrics.textfile"};
 
 TEST(Config, EveryKeyHasARangeCaseOrIsFreeText) {
     std::set<std::string> covered = kFreeText;
