@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 
 #include "tests/support/scoped_env.hpp"
@@ -33,6 +34,12 @@ class ClockE2E : public TowerTest {
         ScopedEnv file("FAKETIME_TIMESTAMP_FILE", stamp_.string());
         ScopedEnv no_cache("FAKETIME_NO_CACHE", std::string("1"));
         ScopedEnv monotonic("DONT_FAKE_MONOTONIC", std::string("1"));
+        // Under `make sanitize` libasan must come first; a preloaded libfaketime is
+        // fine for it, so let ASan skip that check (a no-op in other builds).
+        const char* asan = std::getenv("ASAN_OPTIONS");
+        ScopedEnv asan_options("ASAN_OPTIONS", std::string(asan ? asan : "") +
+                                                   (asan && *asan ? ":" : "") +
+                                                   "verify_asan_link_order=0");
         tower_.start();
     }
     // The names of `camera`'s CamEvents since the probe was cleared, once it has `count`
