@@ -8,11 +8,8 @@
 #include "core/heading_spread.hpp"
 
 namespace fg {
-namespace {
 
-constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
-
-}  // namespace
+static constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
 
 CaptureCycle::CaptureCycle(CycleSettings settings)
     : s_(validated_cycle_settings(settings)), plan_(s_.plan), backlog_(s_.backlog_wait) {}
@@ -135,15 +132,9 @@ Actions CaptureCycle::set_hold(bool held, const std::string& reason, TimePoint n
 }
 
 std::optional<double> CaptureCycle::goal() const {
-    switch (mode_) {
-        case ControlMode::Point:
-            return target_;
-        case ControlMode::Sweep:
-            return plan_.heading();
-        case ControlMode::Pause:
-            return std::nullopt;
-    }
-    return std::nullopt;
+    if (mode_ == ControlMode::Point) return target_;
+    if (mode_ == ControlMode::Sweep) return plan_.heading();
+    return std::nullopt;  // pause
 }
 
 bool CaptureCycle::resume_due(TimePoint now) const {
@@ -235,18 +226,14 @@ bool CaptureCycle::try_start(TimePoint now, Actions& out) {
 }
 
 Actions CaptureCycle::reconfigure(CycleSettings settings, TimePoint now) {
-    CycleSettings checked = validated_cycle_settings(settings);
-    (void)SweepPlan(checked.plan);  // throws for a bad plan before anything changed
-    pending_ = std::move(checked);
-    Actions out;
+    pending_ = validated_cycle_settings(settings);  // throws before anything changed
     if (phase_ == Phase::Waiting) {
         apply_pending();
         // The interval is start to start: re-time the waiting cycle with the new one.
         if (next_start_ && cycle_ > 0 && !run_next_at_once_)
             next_start_ = std::max(now, cycle_started_ + s_.interval);
     }
-    advance(now, out);
-    return out;
+    return on_tick(now);
 }
 
 void CaptureCycle::apply_pending() {
@@ -255,6 +242,7 @@ void CaptureCycle::apply_pending() {
         plan_ = SweepPlan(pending_->plan);
         arrived_at_.reset();
     }
+    if (pending_->backlog_wait != s_.backlog_wait) backlog_ = BacklogWait(pending_->backlog_wait);
     s_ = std::move(*pending_);
     pending_.reset();
 }

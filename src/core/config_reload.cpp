@@ -43,6 +43,7 @@ std::vector<Row> tower_serial_motion_capture_rows() {
         FG_ROW(capture, interval_s, capture.interval_s, Live),
         FG_ROW(capture, settle_frames, capture.settle_frames, Live),
         FG_ROW(capture, trigger_spacing_ms, capture.trigger_spacing_ms, Live),
+        FG_ROW(capture, backlog_wait_s, capture.backlog_wait_s, Live),
         // The start-up mode: at run time the operator's ControlCode / point decide.
         FG_ROW(capture, control_code, capture.control_code, Restart),
         FG_ROW(capture, target_heading, capture.target_heading, Restart),
@@ -102,6 +103,7 @@ std::vector<Row> mqtt_sim_live_rows() {
         FG_ROW(sim, telemetry_hz, sim.telemetry_hz, Restart),
         FG_ROW(sim, smoke_bearing_deg, sim.smoke_bearing_deg, Restart),
         FG_ROW(sim, fov_deg, sim.fov_deg, Restart),
+        FG_ROW(sim, frame_cache_mb, sim.frame_cache_mb, Restart),
         FG_ROW(clock, earliest, clock.earliest_day, Live),
         FG_ROW(clock, unsynced, clock.unsynced, Live),
         FG_ROW(clock, require_sync, clock.require_sync, Live),

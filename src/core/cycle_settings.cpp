@@ -42,6 +42,7 @@ CycleSettings validated_cycle_settings(CycleSettings s) {
     require(s.resume_after.count() >= 0, "resume_after must be >= 0 ms (0 = never)");
     require(s.kept_frame_wait.count() >= 0, "kept_frame_wait must be >= 0 ms (0 = no wait)");
     require(s.backlog_wait.count() >= 0, "backlog_wait must be >= 0 ms (0 = never wait)");
+    (void)SweepPlan(s.plan);  // throws for a plan without stops, a negative dwell, ...
     return s;
 }
 
