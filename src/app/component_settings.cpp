@@ -73,4 +73,11 @@ std::vector<CameraConfig> cameras_to_run(const Config& c, bool sim) {
     return v;
 }
 
+RetentionLimits retention_limits(const Config& c) {
+    constexpr std::uint64_t kMiB = 1024 * 1024;
+    return {static_cast<std::uint64_t>(c.storage.max_total_mb) * kMiB,
+            static_cast<std::uint64_t>(c.storage.min_free_mb) * kMiB,
+            static_cast<std::int64_t>(c.storage.max_age_days) * 24 * 3600 * 1000};
+}
+
 }  // namespace fg

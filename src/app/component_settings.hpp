@@ -9,6 +9,7 @@
 
 #include "core/capture_cycle.hpp"
 #include "core/config.hpp"
+#include "core/retention_policy.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/mqtt_link.hpp"
 #include "io/serial_link.hpp"
@@ -24,6 +25,8 @@ SerialSettings serial_settings(const Config& c, const std::string& device);
 /// [storage], [jxl]; `demo_file` non-empty under --demo. workers = 0 stays 0:
 /// the pool itself turns it into one per core.
 EncoderPoolSettings encoder_pool_settings(const Config& c, const std::string& demo_file);
+/// [storage] max_total_mb, min_free_mb, max_age_days in bytes and ms (io/storage_retention).
+RetentionLimits retention_limits(const Config& c);
 
 /// [mqtt] and [tower] name: the broker link, its topics and its client id.
 MqttSettings mqtt_link_settings(const Config& c);

@@ -25,7 +25,10 @@ Daemon::Daemon(DaemonOptions options)
       status_timer_(io_),
       retention_timer_(io_),
       started_(Clock::now()),
-      log_limiter_(std::chrono::minutes(1), 256) {
+      log_limiter_(std::chrono::minutes(1), 256),
+      hup_(io_, SIGHUP),
+      clock_timer_(io_),
+      clock_settings_(clock_settings(opt_.config)) {
     create_storage_root();
     lock_instance();  // before anything touches the root: temp files, journal, images
     if (opt_.sim) sim_ = std::make_unique<SimTower>(opt_.config);

@@ -10,6 +10,7 @@
 #include <boost/asio/post.hpp>
 #include <filesystem>
 
+#include "app/component_settings.hpp"
 #include "app/daemon.hpp"
 #include "core/config_check.hpp"
 
@@ -21,12 +22,6 @@ namespace fs = std::filesystem;
 
 constexpr auto kRetentionSweep = std::chrono::seconds(5);
 constexpr std::uint64_t kMiB = 1024 * 1024;
-
-RetentionLimits retention_limits(const Config& c) {
-    return {static_cast<std::uint64_t>(c.storage.max_total_mb) * kMiB,
-            static_cast<std::uint64_t>(c.storage.min_free_mb) * kMiB,
-            static_cast<std::int64_t>(c.storage.max_age_days) * 24 * 3600 * 1000};
-}
 
 bool is_inside(const fs::path& folder, const fs::path& root) {
     std::error_code ec;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config_key_kinds.hpp"
+#include "core/config_keys_live.hpp"
 #include "core/config_keys_storage.hpp"
 #include "core/sweep_plan.hpp"
 
@@ -241,15 +242,14 @@ std::vector<GlobalKey> sim_keys() {
 std::vector<GlobalKey> build_global_keys() {
     std::vector<GlobalKey> all;
     for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
-                      sweep_homing_health_keys(), mqtt_keys(), sim_keys()})
+                      sweep_homing_health_keys(), mqtt_keys(), sim_keys(), live_keys()})
         all.insert(all.end(), part.begin(), part.end());
     insert_storage_retention_keys(all);
     return all;
 }
 
-// pixel_format names what the camera sends; Bayer mosaics are converted to
-// RGB8 before encoding, so they set pixel_format = RGB8 and keep the word in
-// sensor_format (what the Aravis backend writes to the camera).
+// Bayer mosaics are converted to RGB8 before encoding: they set pixel_format = RGB8 and
+// keep the word in sensor_format (what the Aravis backend writes to the camera).
 CameraKey pixel_format_key(const std::string& s) {
     const std::vector<std::string> words = {"Mono8",    "RGB8",     "BayerRG8",
                                             "BayerGR8", "BayerGB8", "BayerBG8"};

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/live_status_json.hpp"
+
 namespace fg {
 
 namespace {
@@ -138,6 +140,7 @@ std::string to_json(const CamEvent& e) {
     j["id"] = e.id;
     j["seq"] = e.seq;
     if (e.recovered) j["recovered"] = true;
+    if (!e.clock_trusted) j["clock_trusted"] = false;
     return dump(j);
 }
 
@@ -163,6 +166,7 @@ std::string to_json(const StatusReport& s) {
     j["storage"] = {{"used_mb", s.storage.used_mb},
                     {"free_mb", or_null(s.storage.free_mb)},
                     {"files", s.storage.files}};
+    add_live_status(s.live, j);
     return dump(j);
 }
 

@@ -34,7 +34,7 @@ struct StorageRetention::Impl {
     }
 
     const fs::path root;
-    const RetentionLimits limits;
+    RetentionLimits limits;  // guarded by mu: a reload may change it
     const Handlers handlers;
 
     std::mutex enforce_mu;  // one planner and deleter at a time (workers, retention thread)
@@ -158,6 +158,14 @@ void StorageRetention::set_undelivered(const std::string& file, bool undelivered
     if (!key) return;
     std::lock_guard lock(impl_->mu);
     impl_->index.set_undelivered(*key, undelivered);
+}
+
+void StorageRetention::set_limits(RetentionLimits limits) {
+    {
+        std::lock_guard lock(impl_->mu);
+        impl_->limits = limits;
+    }
+    request_sweep();  // tighter limits take effect now, not at the next write
 }
 
 void StorageRetention::request_sweep() {

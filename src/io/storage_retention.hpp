@@ -68,6 +68,8 @@ class StorageRetention {
     void abandoned(std::uint64_t bytes);
     /// Control thread: `file` ("<CAMERA>/<ms>.jxl")'s CamEvent entered or left the outbox.
     void set_undelivered(const std::string& file, bool undelivered);
+    /// Control thread (SIGHUP reload): new limits, enforced by a sweep at once.
+    void set_limits(RetentionLimits limits);
     /// Any thread: wake the retention thread for one sweep (then on_swept).
     void request_sweep();
     StorageStats stats() const;

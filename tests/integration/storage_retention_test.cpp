@@ -137,6 +137,22 @@ TEST_F(StorageRetentionTest, ASweepOnTheRetentionThreadDeletesByAgeAndReportsThe
     EXPECT_TRUE(s->free_bytes.has_value());
 }
 
+// A SIGHUP reload hands new limits over (Daemon::apply_live): enforced at once.
+TEST_F(StorageRetentionTest, NewLimitsFromAReloadAreEnforcedAtOnceBySweep) {
+    image("RGB", 1000, kKb);
+    image("RGB", 1001, kKb);
+    auto r = open({0, 0, 0});
+    r->request_sweep();
+    ASSERT_TRUE(wait_swept());
+    EXPECT_TRUE(exists("RGB", 1000)) << "no limits yet";
+    r->set_limits({0, 0, 24LL * 3600 * 1000});
+    const auto s = wait_swept();
+    ASSERT_TRUE(s) << "set_limits did not sweep";
+    EXPECT_FALSE(exists("RGB", 1000));
+    EXPECT_TRUE(exists("RGB", 1001)) << "the camera's newest stays";
+    EXPECT_EQ(s->images_deleted, 1u);
+}
+
 TEST_F(StorageRetentionTest, AnImageDeletedByHandIsDroppedFromTheIndexWithoutAnError) {
     image("RGB", 1000, 10 * kKb);
     image("RGB", 1001, 10 * kKb);
