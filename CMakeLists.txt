@@ -9,6 +9,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(FG_WERROR "Treat warnings as errors (CI)" OFF)
 option(FG_FUZZ_ONLY "Build only core and the libFuzzer targets (clang)" OFF)
 option(FG_SANITIZE "Build with ASan and UBSan" OFF)
+option(FG_TSAN "Build with ThreadSanitizer" OFF)
+if(FG_SANITIZE AND FG_TSAN)
+    message(FATAL_ERROR "FG_SANITIZE (ASan+UBSan) and FG_TSAN cannot be combined: "
+                        "use one build folder for each (CMakePresets.json: asan, tsan)")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(FG_WERROR)
@@ -20,6 +25,16 @@ if(FG_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                         -fno-omit-frame-pointer -Wno-maybe-uninitialized)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(FG_TSAN)
+    # gcc 12 warns (-Wtsan) that TSan does not model std::atomic_thread_fence, which
+    # Asio's headers use; the fences are Asio's, our code synchronises with mutexes
+    # and atomics TSan does see.
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        add_compile_options(-Wno-tsan)
+    endif()
+    add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -40,6 +55,7 @@ endif()
 add_subdirectory(src/core)
 add_subdirectory(src/fastjxl)
 if(FG_FUZZ_ONLY)
+    enable_testing()
     add_subdirectory(fuzz)
     return()
 endif()

@@ -1,55 +1,76 @@
 # firegimbal: the few commands an operator or a developer types.
 # Every target first installs missing Debian packages (scripts/install-deps.sh).
 
-BUILD_DIR   ?= build
-FUZZ_DIR    ?= build-fuzz
-ASAN_DIR    ?= build-asan
-BUILD_TYPE  ?= RelWithDebInfo
-JOBS        ?= $(shell nproc)
-FG_WERROR   ?= OFF
+# Build folders, compilers and sanitizer flags are CMakePresets.json's: normal (build/),
+# asan (build-asan/), tsan (build-tsan/), fuzz (build-fuzz/). Each target below runs the
+# preset's configure step every time (a second or two when nothing changed), so an option
+# given here (FG_WERROR=ON, FUZZ_SECONDS=60) always reaches the cache instead of being
+# ignored by an old one. docs/development.md: what each stage costs, one stage alone.
+JOBS         ?= $(shell nproc)
+FG_WERROR    ?= OFF
 FUZZ_SECONDS ?= 30
+# ctest -j: the test presets run 2 at once; TEST_JOBS=N overrides.
+TEST_JOBS    ?=
+# The normal preset's folder, for the scripts that take one (demo, benchmarks).
+BUILD_DIR    := build
 
-CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DFG_WERROR=$(FG_WERROR) \
-              -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
+CONFIGURE = cmake --preset $(1) -DFG_WERROR=$(FG_WERROR)
+CTEST     = ctest --preset $(1) $(if $(TEST_JOBS),-j $(TEST_JOBS))
 
-.PHONY: all deps build test sanitize fuzz demo bench format format-check clean
+.PHONY: all deps build test test-normal sanitize tsan fuzz demo bench format format-check clean
 
 all: build
 
 deps:
 	@sh scripts/install-deps.sh
 
-$(BUILD_DIR)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
+build: deps
+	$(call CONFIGURE,normal)
+	cmake --build --preset normal -j $(JOBS)
 
-build: deps $(BUILD_DIR)/CMakeCache.txt
-	cmake --build $(BUILD_DIR) -j $(JOBS)
+# Every test, as CI runs it (.ci/run): format check, the normal build and its whole
+# suite, the whole suite under ASan+UBSan, the concurrency tests under TSan, the fuzzers.
+# One stage after the other, stopping at the first that fails; each one's wall time is
+# printed after it and all of them at the end.
+TEST_STAGES = format-check test-normal sanitize tsan fuzz
 
-# Every test: format check, unit, integration and black-box tests (CTest),
-# then each fuzz target for a bounded time.
-test: build format-check
-	cd $(BUILD_DIR) && ctest --output-on-failure --timeout 600
-	$(MAKE) fuzz
+test:
+	@times=""; for stage in $(TEST_STAGES); do \
+	    start=$$(date +%s); \
+	    $(MAKE) --no-print-directory $$stage || { echo "== make $$stage FAILED"; exit 1; }; \
+	    took=$$(( $$(date +%s) - start )); \
+	    echo "== make $$stage: $${took} s"; times="$$times $$stage=$${took}s"; \
+	done; echo "== make test: every stage passed:$$times"
 
-# The test suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+# The normal build's whole suite (CTest: unit, integration, e2e).
+test-normal: build
+	$(call CTEST,normal)
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps
-	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFG_SANITIZE=ON -DFG_WERROR=$(FG_WERROR)
-	cmake --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	    ctest --output-on-failure --timeout 900
+	$(call CONFIGURE,asan)
+	cmake --build --preset asan -j $(JOBS)
+	$(call CTEST,asan)
 
+# The tests with threads or several processes (CTest label `concurrency`) under
+# ThreadSanitizer; the build makes only those test programs and the programs they start.
+tsan: deps
+	$(call CONFIGURE,tsan)
+	cmake --build --preset tsan -j $(JOBS)
+	$(call CTEST,tsan)
+
+# The libFuzzer targets (clang, core only), each for FUZZ_SECONDS, two at once.
 fuzz: deps
-	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFG_FUZZ_ONLY=ON \
-	      -DFG_WERROR=$(FG_WERROR)
-	cmake --build $(FUZZ_DIR) -j $(JOBS)
-	sh scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+	$(call CONFIGURE,fuzz) -DFG_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build --preset fuzz -j $(JOBS)
+	$(call CTEST,fuzz)
 
 # Builds only the three programs the demo runs (not the test suite).
 DEMO_TARGETS = firegimbal firegimbal-sim firegimbalctl
 
-demo: deps $(BUILD_DIR)/CMakeCache.txt
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(DEMO_TARGETS)
+demo: deps
+	$(call CONFIGURE,normal)
+	cmake --build --preset normal -j $(JOBS) --target $(DEMO_TARGETS)
 	sh scripts/demo.sh $(BUILD_DIR)
 
 bench: build
@@ -62,17 +83,18 @@ format-check: deps
 	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD_DIR) $(FUZZ_DIR) $(ASAN_DIR)
+	rm -rf build build-asan build-tsan build-fuzz
 
 # The Debian package (docs/operations.md, "Install, upgrade and the service"):
-# builds only what the package holds in $(BUILD_DIR), then CPack packs it into
-# $(PACKAGE_DIR). It packs that tree as configured (RelWithDebInfo by default,
+# builds only what the package holds in $(BUILD_DIR) (the normal preset), then CPack
+# packs it into $(PACKAGE_DIR). It packs that tree as configured (RelWithDebInfo,
 # stripped by CPack): not a sanitizer tree.
 PACKAGE_DIR ?= $(BUILD_DIR)/package
 PACKAGE_TARGETS = firegimbal firegimbal-sim firegimbalctl fg_man_pages fg_changelog
 
 .PHONY: package
-package: deps $(BUILD_DIR)/CMakeCache.txt
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target $(PACKAGE_TARGETS)
+package: deps
+	$(call CONFIGURE,normal)
+	cmake --build --preset normal -j $(JOBS) --target $(PACKAGE_TARGETS)
 	cd $(BUILD_DIR) && cpack -G DEB -B $(abspath $(PACKAGE_DIR))
 	@ls $(abspath $(PACKAGE_DIR))/*.deb

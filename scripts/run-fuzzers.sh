@@ -1,18 +1,21 @@
 #!/bin/sh
-# Runs every libFuzzer target in BUILD_DIR/bin for SECONDS each, on a temporary copy of its
-# seed corpus fuzz/corpus/<name without _fuzz>/ (the repository is never written to).
-# Prints one summary line per fuzzer; exits non-zero if any fuzzer crashed or failed.
-# Usage: scripts/run-fuzzers.sh BUILD_DIR SECONDS
+# Runs every libFuzzer target in BUILD_DIR/bin (or only the NAMEs given) for SECONDS each,
+# on a temporary copy of its seed corpus fuzz/corpus/<name without _fuzz>/ (the repository
+# is never written to). Prints one summary line per fuzzer; exits non-zero if any fuzzer
+# crashed or failed. The fuzz build's ctest runs it once per fuzzer (fuzz/CMakeLists.txt).
+# Usage: scripts/run-fuzzers.sh BUILD_DIR SECONDS [NAME...]
 set -u
 
 usage() {
-    echo "usage: $0 BUILD_DIR SECONDS  (SECONDS: a whole number >= 1)" >&2
+    echo "usage: $0 BUILD_DIR SECONDS [NAME...]  (SECONDS: a whole number >= 1;" \
+        "NAME: a fuzzer in BUILD_DIR/bin, e.g. telemetry_codec_fuzz)" >&2
     exit 64
 }
 
-[ $# -eq 2 ] || usage
+[ $# -ge 2 ] || usage
 build_dir=$1
 seconds=$2
+shift 2
 case $seconds in
     '' | *[!0-9]*) usage ;;
 esac
@@ -55,13 +58,26 @@ run_one() {
     return 1
 }
 
-for fuzzer in "$build_dir"/bin/*_fuzz; do
-    [ -x "$fuzzer" ] || continue
-    found=$((found + 1))
-    run_one "$fuzzer" || failed=$((failed + 1))
-done
+if [ $# -gt 0 ]; then
+    for name in "$@"; do
+        fuzzer="$build_dir/bin/$name"
+        if [ ! -x "$fuzzer" ]; then
+            echo "$name: no such fuzzer: $fuzzer is not an executable" >&2
+            failed=$((failed + 1))
+            continue
+        fi
+        found=$((found + 1))
+        run_one "$fuzzer" || failed=$((failed + 1))
+    done
+else
+    for fuzzer in "$build_dir"/bin/*_fuzz; do
+        [ -x "$fuzzer" ] || continue
+        found=$((found + 1))
+        run_one "$fuzzer" || failed=$((failed + 1))
+    done
+fi
 
-if [ "$found" -eq 0 ]; then
+if [ "$found" -eq 0 ] && [ "$failed" -eq 0 ]; then
     echo "no fuzz targets (*_fuzz) in $build_dir/bin: build them first (make fuzz)" >&2
     exit 1
 fi

@@ -12,6 +12,42 @@ target_compile_definitions(fg_test_support PUBLIC
     FG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     FG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The test programs whose tests run under ThreadSanitizer too (label `concurrency`, the
+# `tsan` presets; docs/development.md): every test that has more than one thread of ours
+# or a library's callback thread: the serial link and homing (io thread + simulator),
+# the encoder pool, our threaded encoder and libjxl's, Paho's and Aravis's callbacks,
+# the simulated cameras, and every e2e test (the daemon's loop, a real process).
+set(FG_CONCURRENCY_TEST_PROGRAMS
+    serial_link_test homing_test sim_controller_test sim_camera_test encoder_pool_test
+    fast_lossless_test jxl_encoder_test mqtt_link_test aravis_camera_test)
+# Tests that measure wall-clock behaviour of several processes (frames on a display,
+# a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
+# after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
+# Each as `program:test`, so a renamed test is an error rather than a lost property.
+set(FG_SERIAL_TESTS
+    display_test:e2e.DisplayE2E.WindowShowsTheFramesOnXvfb
+    console_e2e_test:e2e.ConsoleE2E.SessionOnATerminal
+    delivery_e2e_test:e2e.Delivery.BrokerKilledAndRestartedLosesNoCamEvent
+    aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
+
+# In a sanitizer build every test is inside the fixture that clears the sanitizers' log
+# files before and fails if any report was written (tests/sanitizers/sanitizer_logs.cmake).
+set(FG_FIXTURE_PROPERTIES "")
+if(FG_SANITIZE OR FG_TSAN)
+    set(FG_FIXTURE_PROPERTIES FIXTURES_REQUIRED sanitizer_logs)
+    foreach(mode clear check)
+        add_test(NAME sanitizer.logs.${mode}
+                 COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/sanitizer_logs.cmake)
+    endforeach()
+    set_tests_properties(sanitizer.logs.clear PROPERTIES FIXTURES_SETUP sanitizer_logs)
+    set_tests_properties(sanitizer.logs.check PROPERTIES FIXTURES_CLEANUP sanitizer_logs)
+endif()
+
+# What the generated test-properties script (below) does to each test program's tests.
+set(FG_TEST_PROPERTIES_SCRIPT "")
+add_custom_target(fg_concurrency_tests)
+
 function(fg_add_tests layer libs)
     file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
     foreach(file ${files})
@@ -23,8 +59,14 @@ function(fg_add_tests layer libs)
             add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl scene_dump fg-jxl-encode)
         endif()
         gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
-                             PROPERTIES LABELS ${layer})
+                             TEST_LIST ${name}_TESTS
+                             PROPERTIES LABELS ${layer} ${FG_FIXTURE_PROPERTIES})
+        if(layer STREQUAL "e2e" OR name IN_LIST FG_CONCURRENCY_TEST_PROGRAMS)
+            add_dependencies(fg_concurrency_tests ${name})
+            string(APPEND FG_TEST_PROPERTIES_SCRIPT "fg_label(${name} \"${layer};concurrency\")\n")
+        endif()
     endforeach()
+    set(FG_TEST_PROPERTIES_SCRIPT "${FG_TEST_PROPERTIES_SCRIPT}" PARENT_SCOPE)
 endfunction()
 
 # Unit tests of app classes (BrokerSession, CommandHandler, CaptureDriver) stand on
@@ -39,7 +81,7 @@ add_test(NAME build.install
                  -DPREFIX=${PROJECT_BINARY_DIR}/install-check
                  -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
-set_tests_properties(build.install PROPERTIES LABELS e2e)
+set_tests_properties(build.install PROPERTIES LABELS e2e ${FG_FIXTURE_PROPERTIES})
 
 # The systemd unit: `systemd-analyze verify` without a warning and `security`
 # at or below exposure 2.0 (the threshold is in tenths); docs/operations.md.
@@ -47,18 +89,34 @@ add_test(NAME service.unit
          COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_SOURCE_DIR}/systemd/firegimbal.service
                  -DPROGRAM=$<TARGET_FILE:firegimbal> -DWORK_DIR=${PROJECT_BINARY_DIR}/unit-check
                  -DTHRESHOLD=20 -P ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_check.cmake)
-set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRESSION "SKIP:")
+set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRESSION "SKIP:"
+                     ${FG_FIXTURE_PROPERTIES})
 
 # `make package`: the .deb's files, conffile, scripts, dependencies, lintian
-# (about a minute: `ctest -L package` runs it alone).
-add_test(NAME package.deb
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_check.cmake)
-set_tests_properties(package.deb PROPERTIES LABELS "package" TIMEOUT 600)
+# (about a minute: `ctest -L package` runs it alone). Not in a sanitizer tree, which is
+# never packaged (Makefile, package).
+if(NOT FG_SANITIZE AND NOT FG_TSAN)
+    add_test(NAME package.deb
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_check.cmake)
+    set_tests_properties(package.deb PROPERTIES LABELS "package" TIMEOUT 600)
+endif()
 
 # The man pages say what --help says (same options), for this version.
 add_test(NAME man.pages
          COMMAND ${CMAKE_COMMAND} -DBIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  -DMAN_DIR=${PROJECT_BINARY_DIR}/man -DVERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page_check.cmake)
-set_tests_properties(man.pages PROPERTIES LABELS "package")
+set_tests_properties(man.pages PROPERTIES LABELS "package" ${FG_FIXTURE_PROPERTIES})
+
+# A property for a few tests (or a second label) cannot go through gtest_discover_tests,
+# whose PROPERTIES apply to a whole program and take one value each: this CTest script
+# runs after the discovered tests are defined and sets them by name.
+foreach(entry ${FG_SERIAL_TESTS})
+    string(REPLACE ":" " " entry "${entry}")
+    string(APPEND FG_TEST_PROPERTIES_SCRIPT "fg_run_serial(${entry})\n")
+endforeach()
+configure_file(test_properties.cmake.in test_properties.cmake @ONLY)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/test_properties.cmake)
