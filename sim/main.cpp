@@ -136,12 +136,7 @@ int run(const SimOptions& o) {
     std::unique_ptr<fg::ControlFifo> control;
     if (!o.control.empty()) {
         control = std::make_unique<fg::ControlFifo>(io, o.control, [&sim](const std::string& line) {
-            // io_context thread.
-            if (auto error = sim.control(line)) {
-                spdlog::warn("{}", *error);
-            } else {
-                spdlog::info("control '{}'", line);
-            }
+            sim.control_logged(line);  // io_context thread.
         });
         control->start();
     }

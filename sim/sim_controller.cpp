@@ -109,6 +109,14 @@ std::optional<std::string> SimController::control(std::string_view line) {
     return std::nullopt;
 }
 
+void SimController::control_logged(std::string_view line) {
+    if (auto error = control(line)) {
+        spdlog::warn("{}", *error);
+    } else {
+        spdlog::info("control '{}'", line);
+    }
+}
+
 void SimController::schedule_tick() {
     next_tick_ += period_;
     const auto now = Clock::now();

@@ -62,6 +62,9 @@ class SimController {
     /// Applies one fault-injection line (sim/sim_faults.hpp) on the io_context's thread;
     /// returns the error for a line it does not understand (nothing changes then).
     std::optional<std::string> control(std::string_view line);
+    /// control(line), logged: "control 'stall on'" (info) or the error (warning). What a
+    /// control FIFO's lines go through (firegimbal-sim --control, [sim] control_fifo).
+    void control_logged(std::string_view line);
 
     std::uint64_t telemetry_sent() const { return sent_.load(); }
     /// Telemetry bytes the pty did not take (no client reading, queue full).

@@ -3,6 +3,7 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/post.hpp>
 
+#include "sim/control_fifo.hpp"
 #include "sim/sim_controller.hpp"
 
 namespace fg {
@@ -10,6 +11,14 @@ namespace fg {
 SimTower::SimTower(const Config& config)
     : controller_(
           std::make_unique<SimController>(io_, config.sim, config.motion.stationary_is_moving)) {
+    if (!config.sim.control_fifo.empty()) {
+        control_ = std::make_unique<ControlFifo>(io_, config.sim.control_fifo,
+                                                 [this](const std::string& line) {
+                                                     // The simulator's io_context thread.
+                                                     controller_->control_logged(line);
+                                                 });
+        control_->start();
+    }
     controller_->start();
     thread_ = std::jthread([this] {
         auto guard = boost::asio::make_work_guard(io_);
@@ -20,6 +29,7 @@ SimTower::SimTower(const Config& config)
 SimTower::~SimTower() {
     boost::asio::post(io_, [this] {
         controller_->stop();
+        if (control_) control_->stop();
         io_.stop();
     });
     if (thread_.joinable()) thread_.join();

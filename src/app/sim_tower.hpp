@@ -1,7 +1,8 @@
 #pragma once
 // --sim: the simulated motor controller in this process, on its own thread
 // and io_context (it is a separate device), behind a real pty so the daemon's
-// serial code is the one exercised.
+// serial code is the one exercised. With [sim] control_fifo its faults are injected
+// through a FIFO, as with firegimbal-sim --control (docs/simulator.md).
 
 #include <boost/asio/io_context.hpp>
 #include <memory>
@@ -12,10 +13,12 @@
 
 namespace fg {
 
+class ControlFifo;
 class SimController;
 
 class SimTower {
   public:
+    /// Throws std::system_error when the pty or [sim] control_fifo cannot be made.
     explicit SimTower(const Config& config);
     ~SimTower();  ///< stops the simulator thread
     SimTower(const SimTower&) = delete;
@@ -29,6 +32,7 @@ class SimTower {
   private:
     boost::asio::io_context io_;
     std::unique_ptr<SimController> controller_;
+    std::unique_ptr<ControlFifo> control_;  ///< null without [sim] control_fifo
     std::jthread thread_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config_key_kinds.hpp"
+#include "core/config_keys_sim_control.hpp"
 #include "core/sweep_plan.hpp"
 
 namespace fg::config {
@@ -240,7 +241,7 @@ std::vector<GlobalKey> sim_keys() {
 std::vector<GlobalKey> build_global_keys() {
     std::vector<GlobalKey> all;
     for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
-                      sweep_homing_health_keys(), mqtt_keys(), sim_keys()})
+                      sweep_homing_health_keys(), mqtt_keys(), sim_keys(), sim_control_keys()})
         all.insert(all.end(), part.begin(), part.end());
     return all;
 }
