@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "tests/support/tower_under_test.hpp"
@@ -135,6 +136,33 @@ TEST_F(SimControlE2E, ASilentControllerHoldsCaptureUntilTelemetryReturnsAndLoses
     }
     EXPECT_GE(files, 2u);
     tower_.stop();
+}
+
+// The issue's "flood of lines far faster than the loop needs": the controller streams
+// telemetry at 1000 lines/s (50 times the default). Every line is parsed whole (none torn
+// or merged, so none rejected), capture goes on, a Command is still answered at once,
+// and a point moves the gimbal there.
+TEST_F(SimControlE2E, ATelemetryFloodIsReadWholeWhileCaptureAndCommandsGoOn) {
+    tower_.config().set("sim", "telemetry_hz", 1000LL);
+    tower_.start(TowerUnderTest::Launch().quiet());
+    ASSERT_TRUE(wait_event(
+        probe_, [](const Json&) { return true; }, 30s))
+        << tower_.log();
+
+    const auto ack = send_command(probe_, R"({"cmd":"point","heading":200,"id":"f1"})");
+    ASSERT_TRUE(ack) << "no CommandAck during the flood\n" << tower_.log();
+    EXPECT_EQ(Json::parse(ack->payload).at("ok"), true) << ack->payload;
+    const auto there = wait_status(
+        probe_,
+        [](const Json& s) {
+            return s["mode"] == "point" && s["telemetry"].is_object() &&
+                   std::abs(s["telemetry"]["hdg"].get<double>() - 200.0) < 0.5;
+        },
+        20s);
+    ASSERT_TRUE(there) << tower_.log();
+    EXPECT_GE((*there)["counters"]["telemetry_lines"].get<long long>(), 1000)
+        << "the flood did not reach the daemon";
+    EXPECT_EQ((*there)["counters"]["telemetry_rejected"], 0) << "a line torn or merged";
 }
 
 }  // namespace
