@@ -19,7 +19,14 @@ target_compile_definitions(fg_test_support PUBLIC
 # the simulated cameras, and every e2e test (the daemon's loop, a real process).
 set(FG_CONCURRENCY_TEST_PROGRAMS
     serial_link_test homing_test sim_controller_test sim_camera_test encoder_pool_test
-    fast_lossless_test jxl_encoder_test mqtt_link_test aravis_camera_test)
+    fast_lossless_test jxl_encoder_test mqtt_link_test)
+# Not under TSan: Aravis hands buffers to its stream and heartbeat threads through GLib's
+# GMutex/GCond/GAsyncQueue, which GLib builds on raw futexes TSan cannot see, so every
+# hand-off is a false race inside libaravis/libgio/libglib; ignoring those libraries'
+# interceptors (called_from_lib) then breaks TSan's view of the mutexes GLib shares with
+# them. A suppression broad enough would also hide a real race in our Aravis callbacks,
+# so these run under ASan+UBSan only (docs/development.md).
+set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
@@ -61,7 +68,8 @@ function(fg_add_tests layer libs)
         gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 30
                              TEST_LIST ${name}_TESTS
                              PROPERTIES LABELS ${layer} ${FG_FIXTURE_PROPERTIES})
-        if(layer STREQUAL "e2e" OR name IN_LIST FG_CONCURRENCY_TEST_PROGRAMS)
+        if((layer STREQUAL "e2e" OR name IN_LIST FG_CONCURRENCY_TEST_PROGRAMS)
+           AND NOT name IN_LIST FG_TSAN_EXCLUDED_PROGRAMS)
             add_dependencies(fg_concurrency_tests ${name})
             string(APPEND FG_TEST_PROPERTIES_SCRIPT "fg_label(${name} \"${layer};concurrency\")\n")
         endif()
