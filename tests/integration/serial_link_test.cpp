@@ -178,6 +178,10 @@ TEST_F(LinkFixture, ReopensByItselfWhenTheSimulatorComesBack) {
     ASSERT_TRUE(rec_.wait([](const Lines& l, const States&) { return l.size() >= 5; }));
 
     sim.signal(SIGKILL);  // an unplug: no goodbye, the symlink is left dangling
+    // Dangling at a path no pty can take: the freed /dev/pts number may go to another
+    // process's new pty at once (a busy machine), and the link would open that one.
+    fs::remove(dev);
+    fs::create_symlink(dir_.path() / "unplugged", dev);
     ASSERT_TRUE(rec_.wait([](const Lines&, const States& s) { return closes(s) >= 1; }));
     const auto lost = rec_.states().at(1);
     EXPECT_FALSE(lost.first);
