@@ -26,7 +26,11 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # interceptors (called_from_lib) then breaks TSan's view of the mutexes GLib shares with
 # them. A suppression broad enough would also hide a real race in our Aravis callbacks,
 # so the tests that use an Aravis camera run under ASan+UBSan only (docs/development.md).
-set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test)
+# display_test: the daemon's --display window is OpenCV highgui on Qt 5 (not built with
+# TSan), whose own threads (QDBusConnection) race in Qt's allocations as TSan sees them,
+# and the window misses the test's deadlines at TSan's speed.
+set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
+    display_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
