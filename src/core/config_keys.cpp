@@ -4,6 +4,7 @@
 
 #include "core/config_key_kinds.hpp"
 #include "core/config_keys_live.hpp"
+#include "core/config_keys_sim_control.hpp"
 #include "core/config_keys_storage.hpp"
 #include "core/sweep_plan.hpp"
 
@@ -234,15 +235,14 @@ std::vector<GlobalKey> sim_keys() {
                         {0, 360, false, true}, FG_CFG(sim.smoke_bearing_deg)),
         num_key<Config>({"sim", "fov_deg", "deg", "simulated cameras' horizontal field of view"},
                         {1, 180, true}, FG_CFG(sim.fov_deg)),
-        int_key<Config>({"sim", "frame_cache_mb", "MB", "views kept once drawn; 0 = draw each"}, 0,
-                        65536, FG_CFG(sim.frame_cache_mb)),
     };
 }
 
 std::vector<GlobalKey> build_global_keys() {
     std::vector<GlobalKey> all;
-    for (auto part : {tower_serial_motion_keys(), capture_storage_jxl_keys(),
-                      sweep_homing_health_keys(), mqtt_keys(), sim_keys(), live_keys()})
+    for (auto part :
+         {tower_serial_motion_keys(), capture_storage_jxl_keys(), sweep_homing_health_keys(),
+          mqtt_keys(), sim_keys(), sim_control_keys(), live_keys()})
         all.insert(all.end(), part.begin(), part.end());
     insert_storage_retention_keys(all);
     return all;
