@@ -39,6 +39,7 @@ void Daemon::start() {
     announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root,
                                file_names(startup_scan_));
     startup_scan_.clear();
+    start_live();  // after reconcile: it seeds the file names from the journal
     broker_->start();
     const auto& jxl = opt_.config.jxl;
     const JxlEncoderKind kind = resolve_jxl_encoder(jxl.encoder, jxl.distance, jxl.effort);
@@ -193,6 +194,7 @@ StatusReport Daemon::status() const {
     if (st.free_bytes)
         s.storage.free_mb = std::round(static_cast<double>(*st.free_bytes) / kMiB * 100.0) / 100.0;
     s.storage.files = st.files;
+    s.live = live_;
     return s;
 }
 
@@ -224,6 +226,8 @@ void Daemon::shutdown() {
     console_->stop();
     status_timer_.cancel();
     retention_timer_.cancel();
+    clock_timer_.cancel();
+    hup_.cancel();
     for (auto& cam : cameras_)  // in parallel: a hung camera does not delay the others
         cam->request_stop();
     for (auto& cam : cameras_)

@@ -177,9 +177,9 @@ const std::vector<BadValue> kBadValues = {
     {"storage", "max_age_days", "36501"},
 };
 const std::set<std::string> kFreeText = {
-    "mqtt.client_id", "mqtt.username",         "mqtt.password_file",
-    "mqtt.ca_file",   "camera.NAME.device_id", "mqtt.outbox_dir",
-    "mqtt.cert_file", "mqtt.key_file",         "metrics.textfile"};
+    "mqtt.client_id",        "mqtt.username",   "mqtt.password_file", "mqtt.ca_file",
+    "camera.NAME.device_id", "mqtt.outbox_dir", "mqtt.cert_file",     "mqtt.key_file",
+    "metrics.textfile",      "sim.control_fifo"};
 
 TEST(Config, EveryKeyHasARangeCaseOrIsFreeText) {
     std::set<std::string> covered = kFreeText;
