@@ -32,7 +32,7 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 const auto* const kNetns = ::testing::AddGlobalTestEnvironment(new test::NetNamespaceEnvironment(
-    {"127.0.0.2", "127.0.0.3", "127.0.0.4", "127.0.0.5", "127.0.0.6"}));
+    {"127.0.0.2", "127.0.0.3", "127.0.0.4", "127.0.0.5", "127.0.0.6", "127.0.0.7"}));
 
 // Collects what the camera thread reports; the test thread waits on it.
 class Recorder {
@@ -317,6 +317,39 @@ TEST_F(AravisCameraTest, AKeptFrameLostOnTheWireIsReportedFailedAfterItsRetries)
     EXPECT_EQ(c.frame_timeouts + c.frames_incomplete, 2u) << "one try and one retry";
     EXPECT_EQ(c.frames_delivered, 0u);
     EXPECT_EQ(rec.frames_received(), 0u);
+    cam.stop();
+}
+
+// Issue 11 (cameras: incomplete frames): with a fifth of the stream packets lost on the
+// wire, frames arrive incomplete or not at all; the kept frames still come through,
+// re-triggered, and the losses are counted.
+TEST_F(AravisCameraTest, WithAFifthOfThePacketsLostEveryKeptFrameArrivesByRetries) {
+    auto cam_proc = fake("127.0.0.7", "FG-LOSSY20");
+    cam_proc.lose_packets(200);
+    cam_proc.start();
+    Recorder rec;
+    CameraConfig config = config_for("RGB", "127.0.0.7", 64, 48);
+    config.frame_timeout_ms = 300;
+    config.frame_retries = 10;
+    AravisCamera cam(config);
+    cam.start(rec.handlers());
+    ASSERT_TRUE(rec.wait_state(true, 10s));
+    constexpr int kFrames = 12;
+    for (int i = 1; i <= kFrames; ++i) {
+        ASSERT_TRUE(cam.trigger(tag(i, 0, true)));
+        const auto f = rec.next_frame(20s);
+        ASSERT_TRUE(f) << "kept frame " << i << " never arrived";
+        EXPECT_EQ(f->tag.cycle, static_cast<std::uint64_t>(i));
+    }
+    // The counter is bumped once the handler returned: wait for it, do not race it.
+    EXPECT_TRUE(test::wait_until(
+        [&] { return cam.counters().frames_delivered == static_cast<std::uint64_t>(kFrames); },
+        5s));
+    const CameraCounters c = cam.counters();
+    EXPECT_EQ(c.frames_failed, 0u);
+    EXPECT_GT(c.frame_retries, 0u) << "no packet was lost: the option did nothing";
+    EXPECT_EQ(c.frame_retries, c.frame_timeouts + c.frames_incomplete)
+        << c.frame_timeouts << " timeouts, " << c.frames_incomplete << " incomplete";
     cam.stop();
 }
 
