@@ -139,6 +139,7 @@ void Daemon::apply_live(const Config& next) {
     // The status timer takes the new interval from its next round; re-armed now so a
     // long old interval does not delay it.
     arm_status_timer();
+    service_->set_status_interval(ms_from_seconds(next.mqtt.status_interval_s));
 }
 
 void Daemon::write_metrics(const StatusReport& s) {

@@ -102,6 +102,12 @@ void ServiceReporter::arm_ready_timer() {
     });
 }
 
+void ServiceReporter::set_status_interval(Millis interval) {
+    settings_.status_interval = interval;
+    // Re-armed now, so a long old interval does not delay the first line of the new one.
+    if (started_ && !stopping_) arm_status_timer();
+}
+
 void ServiceReporter::arm_status_timer() {
     status_timer_.expires_after(settings_.status_interval);
     status_timer_.async_wait([this](const boost::system::error_code& ec) {

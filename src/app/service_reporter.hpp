@@ -55,6 +55,8 @@ class ServiceReporter {
     void part_answered(std::string_view part);
     /// A frame was saved or failed.
     void encoder_progress();
+    /// A reload changed [mqtt] status_interval_s: the STATUS= lines follow it from now.
+    void set_status_interval(Millis interval);
     /// STOPPING=1; no timer fires after this.
     void stopping();
 

@@ -114,6 +114,19 @@ TEST_F(ServiceReporterTest, AWedgedEncoderStopsThePingsWhileStatusLinesGoOnAndSa
     ASSERT_TRUE(run_until([&] { return count("WATCHDOG=1", withheld_at) >= 1; }));
 }
 
+TEST_F(ServiceReporterTest, AReloadedStatusIntervalIsFollowedAtOnce) {
+    auto s = settings({});
+    s.status_interval = 1h;
+    s.watchdog_interval.reset();
+    auto r = make(s);
+    r.start();
+    ASSERT_EQ(count("READY=1"), 1u);
+    const std::size_t before = sent_.size();
+    r.set_status_interval(10ms);
+    EXPECT_TRUE(run_until([&] { return count("STATUS=", before) >= 3; }))
+        << "the STATUS= lines kept the old hour";
+}
+
 TEST_F(ServiceReporterTest, StoppingSendsStoppingAndThenNothingMore) {
     auto r = make(settings());
     r.start();
