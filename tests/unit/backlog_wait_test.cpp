@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "core/capture_cycle.hpp"
+#include "tests/support/cycle_fixtures.hpp"
 #include "tests/support/fake_time.hpp"
 
 namespace fg {
 namespace {
 
 using test::at;
+using test::stationary_at;
 
 TEST(BacklogWait, TheMarkIsOneQueuedFramePerCamera) {
     EXPECT_FALSE(backlog_over_mark({}, 100));
@@ -78,22 +80,9 @@ TEST(BacklogWait, OnlyADueCycleIsCountedAsWaiting) {
 
 // Back to back cycles (interval 0), one kept trigger each, five seconds' bound.
 CycleSettings back_to_back() {
-    CycleSettings s;
-    s.interval = Millis(0);
-    s.settle_frames = 0;
-    s.trigger_spacing = Millis(0);
-    s.stable_samples = 1;
-    s.stop_delay = Millis(100);
-    s.stop_timeout = Millis(30000);
+    CycleSettings s = test::one_trigger_cycles();
     s.backlog_wait = Millis(5000);
     return s;
-}
-
-MotorTelemetry still(double hdg) {
-    MotorTelemetry t;
-    t.hdg = hdg;
-    t.is_moving = 1;  // the firmware's "stationary"
-    return t;
 }
 
 // Runs cycle 1 to its end at 200 ms: the stop request at 0, the encoders' backlog over
@@ -101,7 +90,7 @@ MotorTelemetry still(double hdg) {
 void finish_first_cycle(CaptureCycle& cc, bool over) {
     cc.start(ControlMode::Sweep, std::nullopt, at(0));
     cc.set_encoder_backlog(over, at(100));
-    cc.on_telemetry(still(30.0), at(200));
+    cc.on_telemetry(stationary_at(30.0), at(200));
 }
 
 bool sends_a_stop(const Actions& actions) {
@@ -143,7 +132,7 @@ TEST(CaptureCycleBacklog, ARunningCycleIsNeverInterruptedByTheBacklog) {
     ASSERT_EQ(cc.phase(), CaptureCycle::Phase::Stopping);
     EXPECT_TRUE(cc.set_encoder_backlog(true, at(50)).empty());
     EXPECT_EQ(cc.phase(), CaptureCycle::Phase::Stopping);
-    cc.on_telemetry(still(30.0), at(200));
+    cc.on_telemetry(stationary_at(30.0), at(200));
     EXPECT_EQ(cc.phase(), CaptureCycle::Phase::Waiting) << "cycle 1 triggered and finished";
 }
 

@@ -6,15 +6,16 @@
 #include <vector>
 
 #include "core/capture_cycle.hpp"
+#include "tests/support/cycle_fixtures.hpp"
+#include "tests/support/fake_time.hpp"
 
 namespace fg {
 namespace {
 
 using Strings = std::vector<std::string>;
 
-TimePoint at(long ms) {
-    return TimePoint{} + Millis(ms);
-}
+using test::at;
+using test::stationary_at;
 
 // "p", "kd90", "keep 1", "fin 1", "fin 1 missing NIR", "abort 1: <reason>".
 Strings names(const Actions& actions) {
@@ -36,30 +37,19 @@ Strings names(const Actions& actions) {
     return out;
 }
 
+// Back to back: only the wait keeps the gimbal.
 CycleSettings settings() {
-    CycleSettings s;
-    s.interval = Millis(0);  // back to back: only the wait keeps the gimbal
-    s.settle_frames = 0;
-    s.stable_samples = 1;
-    s.stop_delay = Millis(100);
-    s.stop_timeout = Millis(30000);
+    CycleSettings s = test::one_trigger_cycles();
     s.kept_frame_wait = Millis(10000);
     return s;
-}
-
-MotorTelemetry still(double hdg) {
-    MotorTelemetry t;
-    t.hdg = hdg;
-    t.is_moving = 1;  // stationary_is_moving = 1
-    return t;
 }
 
 // A sweep cycle started at 0 and at rest: the kept trigger of cycle 1 goes out at 200.
 CaptureCycle collecting() {
     CaptureCycle cc(settings());
     EXPECT_EQ(names(cc.start(ControlMode::Sweep, std::nullopt, at(0))), Strings{"p"});
-    EXPECT_TRUE(cc.on_telemetry(still(30.0), at(50)).empty());
-    EXPECT_EQ(names(cc.on_telemetry(still(30.0), at(200))), Strings{"keep 1"});
+    EXPECT_TRUE(cc.on_telemetry(stationary_at(30.0), at(50)).empty());
+    EXPECT_EQ(names(cc.on_telemetry(stationary_at(30.0), at(200))), Strings{"keep 1"});
     EXPECT_EQ(cc.phase(), CaptureCycle::Phase::Collecting);
     return cc;
 }
@@ -68,7 +58,7 @@ TEST(CaptureCycleKeptFrames, TheGimbalStaysUntilEveryCameraAnsweredTheKeptTrigge
     CaptureCycle cc = collecting();
     EXPECT_TRUE(cc.on_kept_triggered(1, {"RGB", "NIR"}, at(200)).empty());
     EXPECT_TRUE(cc.on_tick(at(5000)).empty());  // a camera still retrying: no `p` yet
-    EXPECT_TRUE(cc.on_telemetry(still(30.0), at(5050)).empty());
+    EXPECT_TRUE(cc.on_telemetry(stationary_at(30.0), at(5050)).empty());
     EXPECT_TRUE(cc.on_kept_answered(1, "RGB", at(6000)).empty());
     EXPECT_EQ(names(cc.on_kept_answered(1, "NIR", at(7000))), (Strings{"fin 1", "p"}));
     EXPECT_EQ(cc.cycle(), 2u);
@@ -125,8 +115,9 @@ TEST(CaptureCycleKeptFrames, ZeroWaitEndsTheCycleWithTheKeptTrigger) {
     s.kept_frame_wait = Millis(0);
     CaptureCycle cc(s);
     cc.start(ControlMode::Sweep, std::nullopt, at(0));
-    cc.on_telemetry(still(30.0), at(50));
-    EXPECT_EQ(names(cc.on_telemetry(still(30.0), at(200))), (Strings{"keep 1", "fin 1", "p"}));
+    cc.on_telemetry(stationary_at(30.0), at(50));
+    EXPECT_EQ(names(cc.on_telemetry(stationary_at(30.0), at(200))),
+              (Strings{"keep 1", "fin 1", "p"}));
     EXPECT_TRUE(cc.on_kept_triggered(1, {"RGB"}, at(200)).empty());  // too late: ignored
 }
 

@@ -12,27 +12,21 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cycle_fixtures.hpp"
+
 namespace fg {
 namespace {
 
 using namespace std::chrono_literals;
 
 CycleSettings one_cycle_settings() {
-    CycleSettings s;
+    CycleSettings s = test::one_trigger_cycles();
     s.interval = Millis{3600000};  // one cycle at start, then only what the test asks for
-    s.settle_frames = 0;
     s.trigger_spacing = Millis{10};
-    s.stable_samples = 1;
-    s.stop_delay = Millis{100};
     return s;
 }
 
-MotorTelemetry stationary_at(double hdg) {
-    MotorTelemetry t;
-    t.hdg = hdg;
-    t.is_moving = 1;  // stationary_is_moving = 1
-    return t;
-}
+using test::stationary_at;
 
 class CaptureDriverTest : public ::testing::Test {
   protected:

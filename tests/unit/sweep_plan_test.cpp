@@ -12,6 +12,7 @@
 
 #include "core/capture_cycle.hpp"
 #include "core/sweep_plan_travel.hpp"
+#include "tests/support/cycle_fixtures.hpp"
 #include "tests/support/fake_time.hpp"
 
 namespace fg {
@@ -127,12 +128,7 @@ TEST(Travel, LimitedArcAcrossNorthAndUnreachableHeadings) {
 // ---- the capture cycle running a headings plan ----
 
 CycleSettings headings_settings(std::vector<SweepStop> stops, double dwell_s = 0.0) {
-    CycleSettings s;
-    s.interval = Millis(0);
-    s.settle_frames = 0;
-    s.trigger_spacing = Millis(0);
-    s.stable_samples = 1;
-    s.stop_delay = Millis(100);
+    CycleSettings s = test::one_trigger_cycles();
     s.stop_timeout = Millis(5000);
     s.plan = SweepPlanSettings{SweepKind::Headings, std::move(stops), dwell_s, 1};
     return s;
