@@ -195,7 +195,6 @@ void CaptureDriver::on_timer() {
     if (!running_) return;
     const auto now = Clock::now();
     ++depth_;
-    refresh_backlog();
     handle(health_.on_tick(now));
     execute(cycle_.on_tick(now));
     if (--depth_ == 0) rearm();
