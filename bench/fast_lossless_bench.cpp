@@ -25,7 +25,7 @@ Frame scene_frame(PixelFormat format) {
     f.width = kWidth;
     f.height = kHeight;
     f.rotate = Rotation::Ccw90;
-    render_scene(SceneParams{}, 118.0, format, kWidth, kHeight, f.pixels);
+    render_scene(SceneParams{}, 118.0, format, kWidth, kHeight, f.pixels.bytes());
     return f;
 }
 

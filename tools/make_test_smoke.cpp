@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
         frame.height = args.height;
         frame.rotate = fg::Rotation::None;  // upright in any viewer
         fg::render_scene(scene, scene.smoke_bearing_deg, frame.format, frame.width, frame.height,
-                         frame.pixels);
+                         frame.pixels.bytes());
         fg::JxlFrameEncoder encoder;
         const fg::EncodeResult encoded = encoder.encode(frame, args.jxl);
         if (!encoded.ok()) throw std::runtime_error(encoded.error);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pixel_buffer.hpp"
 #include "core/time.hpp"
 
 namespace fg {
@@ -28,13 +29,15 @@ struct TriggerTag {
     bool clock_trusted = true;  ///< false: the wall clock was not trusted (core/clock_trust)
 };
 
-/// An owned image: the encoder queue holds these, never a camera's buffer.
+/// An owned image: the encoder queue holds these. Move-only (PixelBuffer): a frame's
+/// pixels travel from the camera to the encoder without a copy, and go back to their
+/// camera's PixelPool when the frame is destroyed.
 struct Frame {
     std::string camera;  ///< name in paths and CamEvents (RGB, ACR, NIR, ...)
     PixelFormat format = PixelFormat::Mono8;
-    std::uint32_t width = 0;           ///< sensor columns
-    std::uint32_t height = 0;          ///< sensor rows
-    std::vector<std::uint8_t> pixels;  ///< rows top to bottom, tightly packed
+    std::uint32_t width = 0;   ///< sensor columns
+    std::uint32_t height = 0;  ///< sensor rows
+    PixelBuffer pixels;        ///< rows top to bottom, tightly packed
     Rotation rotate = Rotation::Ccw90;
     TriggerTag tag;
 };

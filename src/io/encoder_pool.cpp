@@ -78,7 +78,7 @@ struct EncoderPool::Impl {
 
     std::optional<Frame> next_frame();
     void run_worker(JxlFrameEncoder& encoder);
-    void process(const Frame& frame, JxlFrameEncoder& encoder);
+    void process(const Frame& frame, JxlFrameEncoder& encoder, std::vector<std::uint8_t>& encoded);
     void write(const Frame& frame, std::span<const std::uint8_t> bytes);
     void fail(const std::string& camera, const std::string& error);
 
@@ -107,9 +107,10 @@ std::optional<Frame> EncoderPool::Impl::next_frame() {
 }
 
 void EncoderPool::Impl::run_worker(JxlFrameEncoder& encoder) {
+    std::vector<std::uint8_t> encoded;  // the codestream, its memory reused frame after frame
     while (std::optional<Frame> frame = next_frame()) {
         try {
-            process(*frame, encoder);
+            process(*frame, encoder, encoded);
         } catch (const std::exception& e) {
             // Only a handler or an allocation can throw here; the worker must survive it.
             fail(frame->camera, std::string("encoder worker: ") + e.what());
@@ -117,7 +118,8 @@ void EncoderPool::Impl::run_worker(JxlFrameEncoder& encoder) {
     }
 }
 
-void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder) {
+void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder,
+                                std::vector<std::uint8_t>& encoded) {
     if (handlers.on_started) handlers.on_started(frame);
     if (std::string err = check_camera_name(frame.camera); !err.empty()) {
         return fail(frame.camera, err);
@@ -128,9 +130,10 @@ void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder) {
         std::lock_guard lock(mu);  // set_jxl may change it from the control thread
         current = jxl;
     }
-    EncodeResult encoded = encoder.encode(frame, current);
-    if (!encoded.ok()) return fail(frame.camera, encoded.error);
-    write(frame, encoded.bytes);
+    if (std::string err = encoder.encode(frame, current, encoded); !err.empty()) {
+        return fail(frame.camera, err);
+    }
+    write(frame, encoded);
 }
 
 void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> bytes) {

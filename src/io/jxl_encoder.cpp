@@ -106,32 +106,35 @@ JxlFrameEncoder::~JxlFrameEncoder() = default;
 
 EncodeResult JxlFrameEncoder::encode(const Frame& frame, const JxlSettings& settings) {
     EncodeResult result;
-    result.error = validate_for_encoding(frame, settings);
-    if (!result.ok()) return result;
+    result.error = encode(frame, settings, result.bytes);
+    return result;
+}
+
+std::string JxlFrameEncoder::encode(const Frame& frame, const JxlSettings& settings,
+                                    std::vector<std::uint8_t>& out) {
+    std::string error = validate_for_encoding(frame, settings);
+    if (error.empty()) error = encode_checked(frame, settings, out);
+    if (!error.empty()) out.clear();
+    return error;
+}
+
+std::string JxlFrameEncoder::encode_checked(const Frame& frame, const JxlSettings& settings,
+                                            std::vector<std::uint8_t>& out) {
     if (settings.encoder == JxlEncoderKind::Fast) {
         if (settings.distance != 0.0) {
-            result.error = "the fast JPEG XL encoder is lossless only: distance must be 0, not " +
-                           std::to_string(settings.distance);
-            return result;
+            return "the fast JPEG XL encoder is lossless only: distance must be 0, not " +
+                   std::to_string(settings.distance);
         }
-        result.error = encode_fast(frame, result.bytes);
-        if (!result.ok()) result.bytes.clear();
-        return result;
+        return encode_fast(frame, out);
     }
     if (!enc_) {
         enc_.reset(JxlEncoderCreate(nullptr));
-        if (!enc_) {
-            result.error = "JxlEncoderCreate failed: cannot create a JPEG XL encoder";
-            return result;
-        }
+        if (!enc_) return "JxlEncoderCreate failed: cannot create a JPEG XL encoder";
     }
-    result.error = encode_into(frame, settings, result.bytes);
-    if (!result.ok()) {
-        result.bytes.clear();
-        // JxlEncoderGetError is sticky: start the next frame with a fresh encoder.
-        enc_.reset(JxlEncoderCreate(nullptr));
-    }
-    return result;
+    std::string error = encode_into(frame, settings, out);
+    // JxlEncoderGetError is sticky: start the next frame with a fresh encoder.
+    if (!error.empty()) enc_.reset(JxlEncoderCreate(nullptr));
+    return error;
 }
 
 std::string JxlFrameEncoder::encode_into(const Frame& frame, const JxlSettings& settings,

@@ -71,11 +71,17 @@ class JxlFrameEncoder {
 
     /// Never throws for bad input: invalid frames and libjxl failures come back as errors.
     EncodeResult encode(const Frame& frame, const JxlSettings& settings);
+    /// The same into `out`, whose memory is reused (an encoder worker keeps one for all
+    /// its frames): "" or the error; `out` is empty after an error.
+    std::string encode(const Frame& frame, const JxlSettings& settings,
+                       std::vector<std::uint8_t>& out);
 
   private:
     struct Deleter {
         void operator()(JxlEncoderStruct* enc) const;
     };
+    std::string encode_checked(const Frame& frame, const JxlSettings& settings,
+                               std::vector<std::uint8_t>& out);
     std::string encode_into(const Frame& frame, const JxlSettings& settings,
                             std::vector<std::uint8_t>& out);
     std::string encode_fast(const Frame& frame, std::vector<std::uint8_t>& out);

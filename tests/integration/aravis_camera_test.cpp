@@ -197,6 +197,51 @@ TEST_F(AravisCameraTest, BayerFramesArriveAsRgb8) {
     EXPECT_EQ(f->pixels.size(), std::size_t{64} * 48 * 3);
 }
 
+// The kept frame's stream buffer leaves with the frame (no copy); a pool buffer takes its
+// place on the stream, and the frame's memory comes back once the encoder is done.
+TEST_F(AravisCameraTest, AKeptFramesBufferIsReusedOnceTheFrameIsDone) {
+    auto cam_proc = fake("127.0.0.2", "FG-REUSE");
+    cam_proc.start();
+    Recorder rec;
+    CameraConfig cfg = config_for("NIR", "127.0.0.2", 64, 48);
+    AravisCamera cam(cfg);
+    cam.start(rec.handlers());
+    ASSERT_TRUE(rec.wait_state(true, 10s));
+    const auto at_start = cam.buffer_stats().allocated;
+    EXPECT_EQ(at_start, static_cast<std::uint64_t>(cfg.stream_buffers));
+    for (std::uint64_t cycle = 1; cycle <= 6; ++cycle) {
+        cam.trigger(tag(cycle, 0, true));
+        auto f = rec.next_frame(5s);
+        ASSERT_TRUE(f) << "cycle " << cycle;
+        ASSERT_EQ(f->pixels.size(), std::size_t{64} * 48);
+    }  // each frame (and its buffer) is gone before the next trigger
+    const PixelPool::Stats s = cam.buffer_stats();
+    EXPECT_EQ(s.allocated, at_start + 1) << "only the first hand-over needed new memory";
+    EXPECT_EQ(s.reused, 5u);
+}
+
+// Frames the encoder has not finished keep their buffers; the stream gets new ones, so
+// however long the backlog, the camera never waits for a buffer.
+TEST_F(AravisCameraTest, FramesHeldLongerThanTheStreamHasBuffersNeverStarveTheStream) {
+    auto cam_proc = fake("127.0.0.2", "FG-HOLD");
+    cam_proc.start();
+    Recorder rec;
+    CameraConfig cfg = config_for("NIR", "127.0.0.2", 64, 48);
+    cfg.stream_buffers = 2;
+    AravisCamera cam(cfg);
+    cam.start(rec.handlers());
+    ASSERT_TRUE(rec.wait_state(true, 10s));
+    std::vector<Frame> backlog;
+    for (std::uint64_t cycle = 1; cycle <= 6; ++cycle) {
+        cam.trigger(tag(cycle, 0, true));
+        auto f = rec.next_frame(5s);
+        ASSERT_TRUE(f) << "cycle " << cycle << " with " << backlog.size() << " frames held";
+        backlog.push_back(std::move(*f));
+    }
+    EXPECT_EQ(cam.counters().frame_timeouts, 0u);
+    EXPECT_EQ(cam.buffer_stats().allocated, 2u + 6u);
+}
+
 TEST_F(AravisCameraTest, PixelFormatTheCameraLacksIsReportedWithWhatItOffers) {
     auto cam_proc = fake("127.0.0.2", "FG-FMT");
     cam_proc.start();

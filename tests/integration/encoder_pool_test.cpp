@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/pixel_pool.hpp"
 #include "tests/support/process.hpp"
 
 namespace fg {
@@ -173,8 +174,11 @@ TEST_F(EncoderPoolTest, SavesEveryFrameOnceWithCorrectFields) {
         frames.push_back(make_frame("ACR", ms));
         frames.push_back(make_frame("NIR", ms, PixelFormat::Mono8, Rotation::None));
     }
-    for (const Frame& f : frames)
-        ASSERT_TRUE(pool->submit(f));
+    std::vector<std::pair<std::string, TriggerTag>> sent;  // frames move into the pool
+    for (Frame& f : frames) {
+        sent.emplace_back(f.camera, f.tag);
+        ASSERT_TRUE(pool->submit(std::move(f)));
+    }
     ASSERT_TRUE(rec_.wait_saved(frames.size()));
     EXPECT_EQ(pool->shutdown(), 0u);
 
@@ -183,13 +187,13 @@ TEST_F(EncoderPoolTest, SavesEveryFrameOnceWithCorrectFields) {
     std::set<std::string> paths;
     for (const SavedFrame& s : saved) {
         paths.insert(s.relative_path);
-        const auto it = std::find_if(frames.begin(), frames.end(), [&](const Frame& f) {
-            return f.camera == s.camera && f.tag.unix_ms == s.unix_ms;
+        const auto it = std::find_if(sent.begin(), sent.end(), [&](const auto& f) {
+            return f.first == s.camera && f.second.unix_ms == s.unix_ms;
         });
-        ASSERT_NE(it, frames.end()) << s.relative_path;
+        ASSERT_NE(it, sent.end()) << s.relative_path;
         EXPECT_EQ(s.relative_path, s.camera + "/" + std::to_string(s.unix_ms) + ".jxl");
-        EXPECT_DOUBLE_EQ(s.heading_deg, it->tag.heading_deg);
-        EXPECT_EQ(s.cycle, it->tag.cycle);
+        EXPECT_DOUBLE_EQ(s.heading_deg, it->second.heading_deg);
+        EXPECT_EQ(s.cycle, it->second.cycle);
         EXPECT_EQ(s.width, s.camera == "NIR" ? 24u : 16u);  // NIR is stored unrotated
         EXPECT_EQ(s.height, s.camera == "NIR" ? 16u : 24u);
         EXPECT_EQ(s.bytes, fs::file_size(root() / s.relative_path));
@@ -304,6 +308,27 @@ TEST_F(EncoderPoolTest, EncodeErrorIsReportedAndTheWorkerGoesOn) {
     EXPECT_EQ(rec_.saved_frames()[0].unix_ms, 6);
     EXPECT_EQ(pool->frames_failed(), 1u);
     EXPECT_FALSE(fs::exists(root() / "RGB" / "5.jxl"));
+}
+
+// A frame's memory is its camera's (core/pixel_pool): once the worker is done with the
+// frame, saved or failed, the memory is back there for the next frame.
+TEST_F(EncoderPoolTest, EveryFramesMemoryGoesBackToItsCameraOnceSavedOrFailed) {
+    auto camera_buffers = std::make_shared<PixelPool>(4);
+    auto from_camera = [&](UnixMs ms, std::size_t bytes) {
+        Frame f = make_frame("RGB", ms);
+        PixelBuffer memory = camera_buffers->take(bytes);
+        std::copy(f.pixels.data(), f.pixels.data() + std::min(bytes, f.pixels.size()),
+                  memory.data());
+        f.pixels = std::move(memory);
+        return f;
+    };
+    auto pool = make_pool(1, 10, false);
+    pool->submit(from_camera(7, 24 * 16));
+    pool->submit(from_camera(8, 5));  // the wrong size: it fails
+    ASSERT_TRUE(rec_.wait_saved(1));
+    ASSERT_TRUE(rec_.wait_failed(1));
+    pool->shutdown();  // joins the worker: it has let go of every frame
+    EXPECT_EQ(camera_buffers->stats().idle, 2u);
 }
 
 TEST_F(EncoderPoolTest, WriteErrorIsReportedWithErrnoTextAndOtherCamerasGoOn) {

@@ -230,10 +230,10 @@ TEST(FastLossless, TheDaemonsFrameEncoderWritesRotatedFramesWithTheFastEncoder) 
     const Decoded d = decode(fast.bytes, 3);
     ASSERT_EQ(d.error, "");
     EXPECT_EQ(d.info.orientation, JXL_ORIENT_ROTATE_90_CCW);
-    EXPECT_TRUE(d.pixels == f.pixels);
+    EXPECT_TRUE(d.pixels == f.pixels.bytes());
     const EncodeResult lib = encoder.encode(f, JxlSettings{0.0, 1, JxlEncoderKind::Libjxl});
     ASSERT_TRUE(lib.ok()) << lib.error;
-    EXPECT_TRUE(decode(lib.bytes, 3).pixels == f.pixels);
+    EXPECT_TRUE(decode(lib.bytes, 3).pixels == f.pixels.bytes());
     EXPECT_FALSE(fast.bytes == lib.bytes) << "both settings went to the same encoder";
     const EncodeResult lossy = encoder.encode(f, JxlSettings{1.0, 1, JxlEncoderKind::Fast});
     EXPECT_NE(lossy.error.find("lossless only"), std::string::npos) << lossy.error;

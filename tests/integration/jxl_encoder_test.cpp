@@ -91,7 +91,7 @@ void expect_lossless_round_trip(JxlFrameEncoder& encoder, const fs::path& dir, c
     const Image decoded = djxl_decode(dir, r.bytes, channels(f.format));
     const Image expected = f.rotate == Rotation::Ccw90
                                ? rotate_ccw90(f)
-                               : Image{f.width, f.height, channels(f.format), f.pixels};
+                               : Image{f.width, f.height, channels(f.format), f.pixels.bytes()};
     ASSERT_EQ(decoded.channels, expected.channels);
     ASSERT_EQ(decoded.width, expected.width);
     ASSERT_EQ(decoded.height, expected.height);
@@ -210,7 +210,7 @@ TEST_F(JxlEncoderTest, OutOfRangeSettingsAreRejectedNamingTheRange) {
 
 TEST_F(JxlEncoderTest, EncoderStillWorksAfterRejectingAFrame) {
     Frame bad = make_frame(PixelFormat::Mono8, 8, 8, Rotation::None);
-    bad.pixels.pop_back();
+    bad.pixels.bytes().pop_back();
     ASSERT_FALSE(encoder_.encode(bad, {}).ok());
     expect_lossless_round_trip(encoder_, dir_.path(),
                                make_frame(PixelFormat::Mono8, 16, 9, Rotation::Ccw90));

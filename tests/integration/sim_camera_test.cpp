@@ -56,6 +56,11 @@ class Recorder {
         std::unique_lock lock(m_);
         return cv_.wait_for(lock, kTimeout, [&] { return states_.size() >= n; });
     }
+    /// Gives the newest frame's pixels back, as the encoder does after saving it.
+    void release_last_pixels() {
+        std::lock_guard lock(m_);
+        frames_.back().pixels.release();
+    }
     /// The first frame's handler blocks until release(): holds the worker busy.
     void hold_first_frame() { hold_ = true; }
     bool wait_held() {
@@ -151,7 +156,7 @@ TEST(SimCamera, DeliversOneFramePerTriggerInOrderWithTheTagUnchanged) {
         EXPECT_EQ(f.width, 64u);
         EXPECT_EQ(f.height, 48u);
         EXPECT_EQ(f.rotate, Rotation::None);
-        EXPECT_EQ(f.pixels.size(), 64u * 48u * 3u);
+        EXPECT_EQ(f.pixels.size(), f.tag.keep ? 64u * 48u * 3u : 0u) << "settle frames: no pixels";
         EXPECT_NE(rec.frame_threads_[i], std::this_thread::get_id());
     }
 }
@@ -171,9 +176,25 @@ TEST(SimCamera, KeptFrameShowsTheSceneAtTheActualHeading) {
     cam.stop();
     std::vector<std::uint8_t> expected;
     render_scene(scene, 200.0, PixelFormat::Mono8, 64, 48, expected);
-    EXPECT_EQ(rec.frames_[1].pixels, expected);
-    // The settle frame is the right size and cheap: not rendered.
-    EXPECT_EQ(rec.frames_[0].pixels, std::vector<std::uint8_t>(64u * 48u, 0));
+    EXPECT_EQ(rec.frames_[1].pixels.bytes(), expected);
+    // The settle frame is cheap: not rendered, no memory (the app drops it on arrival).
+    EXPECT_EQ(rec.frames_[0].width, 64u);
+    EXPECT_TRUE(rec.frames_[0].pixels.empty());
+}
+
+TEST(SimCamera, AKeptFramesBufferIsReusedOnceTheFrameIsDone) {
+    SimCamera cam(small_settings(PixelFormat::Mono8), [] { return 90.0; });
+    Recorder rec;
+    cam.start(rec.handlers());
+    for (std::size_t i = 1; i <= 3; ++i) {
+        cam.trigger(tag(i, 0, true));
+        ASSERT_TRUE(rec.wait_frames(i));
+        rec.release_last_pixels();  // the encoder is done with it
+    }
+    cam.stop();
+    const PixelPool::Stats s = cam.buffer_stats();
+    EXPECT_EQ(s.allocated, 1u) << "one frame's memory serves every frame";
+    EXPECT_EQ(s.reused, 2u);
 }
 
 /// Starts `cam` and keeps its worker busy in the first frame's handler (release() frees it).

@@ -113,16 +113,18 @@ TEST(FrameQueue, ClearDiscardsEverythingWithoutCountingDrops) {
     EXPECT_EQ(depths["RGB"], 0u);
 }
 
-TEST(FrameQueue, KeepsFramePayload) {
+TEST(FrameQueue, KeepsFramePayloadAndMovesItsMemoryWithoutACopy) {
     FrameQueue q(1);
     Frame f = make_frame("RGB", 42);
-    f.pixels = {1, 2, 3};
+    f.pixels = std::vector<std::uint8_t>{1, 2, 3};
     f.width = 3;
     f.height = 1;
+    const std::uint8_t* memory = f.pixels.data();
     q.push(std::move(f));
     auto out = q.pop_next();
     ASSERT_TRUE(out.has_value());
-    EXPECT_EQ(out->pixels, (std::vector<std::uint8_t>{1, 2, 3}));
+    EXPECT_EQ(out->pixels.bytes(), (std::vector<std::uint8_t>{1, 2, 3}));
+    EXPECT_EQ(out->pixels.data(), memory) << "the same memory: moved, not copied";
     EXPECT_EQ(out->tag.unix_ms, 42);
 }
 

@@ -141,7 +141,7 @@ AravisCamera::Ended AravisCamera::open_and_serve(std::stop_token& stop, bool& wa
     lost_ = false;
     try {
         session = std::make_unique<AravisSession>(
-            config_, [this] { note_lost(); }, stop);
+            config_, [this] { note_lost(); }, pool_, stop);
     } catch (const AravisError& e) {
         ++open_failures_;
         return {e.what(), false, e.config_fault()};

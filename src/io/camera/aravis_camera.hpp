@@ -31,6 +31,7 @@
 #include <thread>
 
 #include "core/config.hpp"
+#include "core/pixel_pool.hpp"
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 
@@ -62,6 +63,8 @@ class AravisCamera final : public Camera {
     /// (each <= ~2.5 s on a camera that stopped answering).
     void stop() override;
     CameraCounters counters() const override;
+    /// The frame buffers' reuse (core/pixel_pool): how often a frame cost new memory.
+    PixelPool::Stats buffer_stats() const { return pool_->stats(); }
 
   private:
     /// How one session ended: why, and whether to reopen at once (it was serving) or
@@ -82,6 +85,9 @@ class AravisCamera final : public Camera {
     void note_lost();
 
     const CameraConfig config_;
+    // Spare frame buffers, shared with each session and the frames in flight. Up to three
+    // spares: a steady stream of frames reuses memory, a drained burst is not kept.
+    const std::shared_ptr<PixelPool> pool_ = std::make_shared<PixelPool>(3);
     Handlers handlers_;  // written before the thread starts, then read only by it
     KeyedRateLimiter log_limit_{std::chrono::minutes(1), 2};  // camera thread only
     int timeouts_in_row_ = 0;                                 // camera thread only

@@ -72,10 +72,11 @@ void on_new_buffer(ArvStream*, gpointer user_data) {
 }  // namespace
 
 AravisSession::AravisSession(const CameraConfig& camera, std::function<void()> on_lost,
-                             std::stop_token stop)
+                             std::shared_ptr<PixelPool> pool, std::stop_token stop)
     : config_(camera),
       format_(sensor_format_of(camera)),
       on_lost_(std::move(on_lost)),
+      pool_(std::move(pool)),
       stop_(std::move(stop)) {
     check_stop();
     open_device();
@@ -260,7 +261,7 @@ void AravisSession::start_stream() {
 }
 
 void AravisSession::push_new_buffer() {
-    std::vector<std::uint8_t> data(payload_);
+    std::vector<std::uint8_t> data = pool_->take_bytes(payload_);
     ArvBuffer* b = arv_buffer_new_full(payload_, data.data(), nullptr, nullptr);
     storage_.emplace(b, std::move(data));
     arv_stream_push_buffer(stream_.get(), b);  // the stream owns the reference now
@@ -318,13 +319,14 @@ void AravisSession::take_pixels(ArvBuffer* b, Grab& g) {
         return;
     }
     if (const auto pattern = bayer_pattern(format_)) {
-        debayer_bilinear(data.data(), config_.width, config_.height, *pattern, g.pixels);
+        g.pixels = pool_->take(std::size_t{config_.width} * config_.height * 3);
+        debayer_bilinear(data.data(), config_.width, config_.height, *pattern, g.pixels.bytes());
         arv_stream_push_buffer(stream_.get(), b);  // converted: the mosaic buffer is reused
         return;
     }
-    // Owned hand-over: the vector leaves with the frame, a fresh buffer replaces it.
+    // Owned hand-over: the vector leaves with the frame, a pool buffer replaces it.
     data.resize(rows.packed_bytes());  // the encoder takes exactly width x height x channels
-    g.pixels = std::move(data);
+    g.pixels = pool_->adopt(std::move(data));
     storage_.erase(it);
     g_object_unref(b);  // preallocated: Aravis does not free the (moved) data
     push_new_buffer();

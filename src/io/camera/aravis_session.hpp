@@ -4,9 +4,13 @@
 // destroyed on the owning AravisCamera's thread only; it blocks (control
 // calls take up to ~2.5 s on a camera that stopped answering).
 //
-// Buffers: each ArvBuffer wraps a std::vector the session owns. A kept frame
-// takes that vector (no copy) and a fresh buffer replaces it on the stream;
-// settle frames and bad frames go straight back to the stream.
+// Buffers: each ArvBuffer wraps a std::vector the session owns, taken from the
+// camera's PixelPool. A kept frame takes that vector (no copy) and another buffer
+// from the pool replaces it on the stream at once, so the stream never runs short
+// however many frames wait for the encoder; the frame's vector returns to the pool
+// when the encoder is done with it. Settle frames and bad frames go straight back
+// to the stream. A Bayer frame is debayered into a pool buffer and its mosaic
+// buffer goes back to the stream.
 //
 // Threads: Aravis's stream thread fills buffers and queues them (the only
 // hand-over), then emits `new-buffer`, which only wakes the waiting grab(); its
@@ -24,6 +28,7 @@
 #include <condition_variable>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stop_token>
 #include <string>
@@ -32,6 +37,7 @@
 #include "core/config.hpp"
 #include "core/frame.hpp"
 #include "core/image_rows.hpp"
+#include "core/pixel_pool.hpp"
 #include "io/camera/aravis_handles.hpp"
 
 namespace fg {
@@ -41,17 +47,18 @@ class AravisSession {
     enum class Outcome { Ok, Timeout, Incomplete, ControlError };
     struct Grab {
         Outcome outcome = Outcome::Timeout;
-        std::string problem;               ///< what was wrong, for the log and Status
-        std::uint64_t stale = 0;           ///< late frames of earlier triggers drained first
-        std::vector<std::uint8_t> pixels;  ///< keep == true and Ok: Mono8 or RGB8 pixels
+        std::string problem;      ///< what was wrong, for the log and Status
+        std::uint64_t stale = 0;  ///< late frames of earlier triggers drained first
+        PixelBuffer pixels;       ///< keep == true and Ok: Mono8 or RGB8 pixels
     };
 
     /// Opens `camera.device_id` (an IPv4 address directly, anything else through
     /// Aravis's device lookup, which may run discovery) and configures it.
     /// Throws AravisError naming the camera and what failed.
     /// Throws AravisError("... stopped") when `stop` is set while it configures.
+    /// `pool` supplies the stream's buffers and takes the kept frames' back.
     AravisSession(const CameraConfig& camera, std::function<void()> on_lost,
-                  std::stop_token stop = {});
+                  std::shared_ptr<PixelPool> pool, std::stop_token stop = {});
     ~AravisSession();
     AravisSession(const AravisSession&) = delete;
     AravisSession& operator=(const AravisSession&) = delete;
@@ -86,6 +93,7 @@ class AravisSession {
     const CameraConfig config_;
     const std::string format_;  // the GenICam PixelFormat written to the camera
     const std::function<void()> on_lost_;
+    const std::shared_ptr<PixelPool> pool_;
     std::string description_;
     std::size_t payload_ = 0;
     ArvPixelFormat pixel_format_ = 0;  // as the camera reports it after configure_format()

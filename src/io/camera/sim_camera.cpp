@@ -114,12 +114,11 @@ Frame SimCamera::make_frame(const TriggerTag& tag) const {
     f.rotate = settings_.rotate;
     f.tag = tag;
     if (tag.keep) {
-        // The actual heading now, not the tag's: a camera sees where it points.
-        settings_.scene->render(heading_source_(), f.format, f.width, f.height, f.pixels);
-    } else {
-        f.pixels.assign(static_cast<std::size_t>(f.width) * f.height *
-                            static_cast<std::size_t>(channels(f.format)),
-                        0);
+        // The actual heading now, not the tag's: a camera sees where it points. The
+        // renderer sizes the buffer; a reused one of the same size is not reallocated.
+        f.pixels = pool_->take(std::size_t{f.width} * f.height *
+                               static_cast<std::size_t>(channels(f.format)));
+        settings_.scene->render(heading_source_(), f.format, f.width, f.height, f.pixels.bytes());
     }
     return f;
 }

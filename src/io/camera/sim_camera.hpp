@@ -10,9 +10,10 @@
 //
 // Triggers queue up to kMaxPending; beyond that, and while stopped, a trigger
 // is dropped and counted. Settle frames (tag.keep == false) are not rendered:
-// the app discards them, so they arrive at the right size filled with zeros,
-// which spares the CPU for the encoder. Triggers still pending when stop() is
-// called are discarded and counted.
+// the app discards them, so they arrive with their size but no pixels, which
+// spares the CPU and the memory for the encoder. A kept frame is rendered into a
+// buffer of the camera's PixelPool, which the encoder gives back when it is done.
+// Triggers still pending when stop() is called are discarded and counted.
 
 #include <atomic>
 #include <condition_variable>
@@ -24,6 +25,7 @@
 #include <string>
 #include <thread>
 
+#include "core/pixel_pool.hpp"
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 #include "io/camera/sim_scene.hpp"
@@ -69,6 +71,8 @@ class SimCamera final : public Camera {
     void stop() override;
 
     Stats stats() const;
+    /// The frame buffers' reuse (core/pixel_pool): how often a frame cost new memory.
+    PixelPool::Stats buffer_stats() const { return pool_->stats(); }
 
   private:
     void run(std::stop_token stop);
@@ -76,6 +80,7 @@ class SimCamera final : public Camera {
     Frame make_frame(const TriggerTag& tag) const;
 
     const SimCameraSettings settings_;
+    const std::shared_ptr<PixelPool> pool_ = std::make_shared<PixelPool>(3);  // as AravisCamera
     const std::function<double()> heading_source_;
     Handlers handlers_;  // written before the worker starts, then read only by it
     KeyedRateLimiter failure_log_{std::chrono::minutes(1), 1};  // worker thread only
