@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bench/bench_seconds.hpp"
 #include "io/jxl_encoder.hpp"
 #include "sim/scene_renderer.hpp"
 
@@ -58,8 +59,8 @@ BENCHMARK(BM_Encode)
     ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->ArgNames({"rgb", "encoder"})
     ->Unit(benchmark::kMillisecond)
-    ->MinWarmUpTime(0.3)
-    ->MinTime(1.0);
+    ->MinWarmUpTime(fg::bench_seconds(0.3))
+    ->MinTime(fg::bench_seconds(1.0));
 
 }  // namespace
 }  // namespace fg

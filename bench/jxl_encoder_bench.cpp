@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_seconds.hpp"
 #include "io/jxl_encoder.hpp"
 #include "io/malloc_tuning.hpp"
 
@@ -85,8 +86,8 @@ BENCHMARK(BM_EncodeOneFrame)
     ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinWarmUpTime(kWarmUpS)
-    ->MinTime(kMinTimeS);
+    ->MinWarmUpTime(bench_seconds(kWarmUpS))
+    ->MinTime(bench_seconds(kMinTimeS));
 
 constexpr int kFramesPerIteration = 4;
 
@@ -116,8 +117,8 @@ BENCHMARK(BM_WorkersThroughput)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinWarmUpTime(kWarmUpS)
-    ->MinTime(kMinTimeS);
+    ->MinWarmUpTime(bench_seconds(kWarmUpS))
+    ->MinTime(bench_seconds(kMinTimeS));
 
 /// The alternative the pool does not use: one encoder with a 2-thread parallel runner.
 std::size_t encode_with_runner(JxlEncoder* enc, void* runner, const Frame& f) {
@@ -177,8 +178,8 @@ BENCHMARK(BM_OneEncoderTwoThreads)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinWarmUpTime(kWarmUpS)
-    ->MinTime(kMinTimeS);
+    ->MinWarmUpTime(bench_seconds(kWarmUpS))
+    ->MinTime(bench_seconds(kMinTimeS));
 
 // What storing the rotation as metadata saves: turning the pixels 90 degrees CCW in memory.
 // Args: {format 0 = Mono8 | 1 = RGB8}
