@@ -17,7 +17,7 @@ BUILD_DIR    := build
 CONFIGURE = cmake --preset $(1) -DFG_WERROR=$(FG_WERROR)
 CTEST     = ctest --preset $(1) $(if $(TEST_JOBS),-j $(TEST_JOBS))
 
-.PHONY: all deps build test test-normal sanitize tsan fuzz demo bench format format-check clean
+.PHONY: all deps build test test-normal sanitize tsan fuzz soak demo bench format format-check clean
 
 all: build
 
@@ -35,7 +35,7 @@ build: deps
 # stages yet: the ASan suite has never been run green to its end and both together add
 # an estimated 25-30 min to a CI run that must stay under 45 (docs/development.md).
 # SANITIZE_STAGES adds them: make test TEST_STAGES="$(TEST_STAGES) $(SANITIZE_STAGES)".
-TEST_STAGES = format-check test-normal fuzz
+TEST_STAGES = format-check test-normal fuzz soak
 SANITIZE_STAGES = sanitize tsan
 
 test:
@@ -68,6 +68,16 @@ fuzz: deps
 	$(call CONFIGURE,fuzz) -DFG_FUZZ_SECONDS=$(FUZZ_SECONDS)
 	cmake --build --preset fuzz -j $(JOBS)
 	$(call CTEST,fuzz)
+
+# The accelerated soak (docs/reliability.md, "Soak"): firegimbal --sim against a private
+# mosquitto for DURATION (90s, 5m, 2h) with faults from SEED (chosen and printed when
+# unset); the report goes to build/soak/report.md (printed) and report.json. Needs root.
+DURATION ?= 5m
+SEED     ?=
+soak: deps
+	$(call CONFIGURE,normal)
+	cmake --build --preset normal -j $(JOBS) --target fg-soak firegimbal
+	$(BUILD_DIR)/bin/fg-soak --duration $(DURATION) $(if $(SEED),--seed $(SEED)) --out $(BUILD_DIR)/soak
 
 # Builds only the three programs the demo runs (not the test suite).
 DEMO_TARGETS = firegimbal firegimbal-sim firegimbalctl

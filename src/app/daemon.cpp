@@ -61,6 +61,7 @@ void Daemon::start() {
             }});
     }
     arm_status_timer();
+    loop_lag_.start();
     retention_->request_sweep();  // the free-space gauge and the limits, at once
     arm_retention_timer();
     console_->start();
@@ -195,6 +196,7 @@ StatusReport Daemon::status() const {
         s.storage.free_mb = std::round(static_cast<double>(*st.free_bytes) / kMiB * 100.0) / 100.0;
     s.storage.files = st.files;
     s.live = live_;
+    s.loop = loop_lag_.lag();
     return s;
 }
 
@@ -225,6 +227,7 @@ void Daemon::shutdown() {
     homing_->cancel();
     console_->stop();
     status_timer_.cancel();
+    loop_lag_.stop();
     retention_timer_.cancel();
     clock_timer_.cancel();
     hup_.cancel();

@@ -27,6 +27,7 @@
 #include "app/display.hpp"
 #include "app/homing.hpp"
 #include "app/loop_hang_hook.hpp"
+#include "app/loop_lag_probe.hpp"
 #include "app/service_reporter.hpp"
 #include "app/sim_tower.hpp"
 #include "core/clock_trust.hpp"
@@ -165,6 +166,7 @@ class Daemon {
     SystemdNotifier notifier_;                  ///< NOTIFY_SOCKET (inactive when unset)
     std::unique_ptr<ServiceReporter> service_;  ///< READY/STATUS/WATCHDOG/STOPPING for systemd
     std::unique_ptr<LoopHangHook> hang_hook_;   ///< test only (app/loop_hang_hook.hpp)
+    LoopLagProbe loop_lag_{io_};                ///< Status `loop`: timer lateness
 
     /// The operator's standing orders (mode, target, pause, homing): core policy.
     std::unique_ptr<OperatorControl> control_;

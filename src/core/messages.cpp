@@ -167,6 +167,7 @@ std::string to_json(const StatusReport& s) {
                     {"free_mb", or_null(s.storage.free_mb)},
                     {"files", s.storage.files}};
     add_live_status(s.live, j);
+    j["loop"] = {{"lag_ms", s.loop.last_ms}, {"lag_max_ms", s.loop.max_ms}};
     return dump(j);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/live_status.hpp"
+#include "core/loop_lag.hpp"
 #include "core/telemetry.hpp"
 #include "core/time.hpp"
 
@@ -140,6 +141,7 @@ struct StatusReport {
     MotionStatus motion;    ///< issue 5: "sweep", "homing", "health", "capture_held"
     StorageGauges storage;  ///< issue 10: "storage"
     LiveStatus live;        ///< issue 10: "clock", "reload", "metrics"
+    LoopLag loop;           ///< issue 11: "loop", the control loop's timer lateness
 };
 
 std::string to_json(const StatusReport& s);

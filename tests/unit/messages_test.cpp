@@ -104,12 +104,14 @@ StatusReport sample_status() {
 
 TEST(Messages, StatusFieldsInOrder) {
     const Json j = Json::parse(to_json(sample_status()));
-    EXPECT_EQ(keys(j), (Keys{"tower",           "version",      "mode",           "target_heading",
-                             "telemetry",       "serial_open",  "cameras_online", "queue_depths",
-                             "encoder_backlog", "outbox_depth", "counters",       "last_error",
-                             "uptime_s",        "broker",       "outbox_bytes",   "camera_counters",
-                             "sweep",           "homing",       "health",         "capture_held",
-                             "storage",         "clock",        "reload",         "metrics"}));
+    EXPECT_EQ(
+        keys(j),
+        (Keys{
+            "tower",           "version",        "mode",         "target_heading",  "telemetry",
+            "serial_open",     "cameras_online", "queue_depths", "encoder_backlog", "outbox_depth",
+            "counters",        "last_error",     "uptime_s",     "broker",          "outbox_bytes",
+            "camera_counters", "sweep",          "homing",       "health",          "capture_held",
+            "storage",         "clock",          "reload",       "metrics",         "loop"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");

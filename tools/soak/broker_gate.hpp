@@ -1,0 +1,39 @@
+#pragma once
+// fg-soak: a TCP forwarder between the daemon and mosquitto (both on 127.0.0.1) that the
+// soak can hold shut. While held it accepts no new connection and reads nothing more
+// from the daemon's side, so the daemon publishes nothing while the soak's subscriber
+// is away: after a broker restart without persistence the subscriber is connected and
+// subscribed again BEFORE the daemon's resent CamEvents reach the broker, and the
+// reconciliation counts what the tower delivered, not a race of the soak's own client.
+// To the daemon a held gate looks like a broker that does not answer yet.
+//
+// Threads: one forwarding thread of its own; hold()/release() from any thread.
+
+#include <atomic>
+#include <thread>
+
+namespace fg::soak {
+
+class BrokerGate {
+  public:
+    /// Listens on a free 127.0.0.1 port, forwards each connection to `broker_port`.
+    explicit BrokerGate(int broker_port);
+    ~BrokerGate();
+    BrokerGate(const BrokerGate&) = delete;
+    BrokerGate& operator=(const BrokerGate&) = delete;
+
+    int port() const { return port_; }
+    void hold() { held_ = true; }
+    void release() { held_ = false; }
+
+  private:
+    void run();  // Threads: the forwarding thread
+    int broker_port_;
+    int listen_fd_ = -1;
+    int port_ = 0;
+    std::atomic<bool> held_{false};
+    std::atomic<bool> stop_{false};
+    std::thread thread_;
+};
+
+}  // namespace fg::soak

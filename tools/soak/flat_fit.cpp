@@ -1,0 +1,53 @@
+#include "tools/soak/flat_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fg::soak {
+
+std::optional<LineFit> fit_line(const std::vector<Sample>& samples) {
+    const auto n = static_cast<double>(samples.size());
+    if (samples.size() < 2) return std::nullopt;
+    double mt = 0.0, mv = 0.0;
+    for (const auto& s : samples) {
+        mt += s.t_s;
+        mv += s.value;
+    }
+    mt /= n;
+    mv /= n;
+    double stt = 0.0, stv = 0.0;
+    for (const auto& s : samples) {
+        stt += (s.t_s - mt) * (s.t_s - mt);
+        stv += (s.t_s - mt) * (s.value - mv);
+    }
+    if (stt <= 0.0) return std::nullopt;
+    LineFit f;
+    f.n = samples.size();
+    f.slope = stv / stt;
+    f.intercept = mv - f.slope * mt;
+    double ss = 0.0;
+    for (const auto& s : samples) {
+        const double r = s.value - (f.intercept + f.slope * s.t_s);
+        ss += r * r;
+    }
+    f.residual_sd = std::sqrt(ss / n);
+    return f;
+}
+
+FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule) {
+    FlatVerdict v;
+    std::vector<Sample> judged;
+    std::copy_if(lifetime.begin(), lifetime.end(), std::back_inserter(judged),
+                 [&](const Sample& s) { return s.t_s >= rule.warmup_s; });
+    if (judged.size() < rule.min_samples) return v;
+    const auto fit = fit_line(judged);
+    if (!fit) return v;
+    v.judged = true;
+    v.fit = *fit;
+    v.rise = fit->slope * (judged.back().t_s - judged.front().t_s);
+    v.allowed = std::max(rule.floor, rule.noise_factor * fit->residual_sd);
+    v.flat = v.rise <= v.allowed;
+    return v;
+}
+
+}  // namespace fg::soak

@@ -1,0 +1,48 @@
+#pragma once
+// fg-soak: is a resource (RSS, open descriptors) flat across one daemon lifetime? Pure.
+//
+// A least-squares line through the samples after a warm-up (allocator arenas, the
+// encoder pool and Paho's buffers grow at first; that is not a leak). The fitted rise
+// over the judged window, slope x window length, must not exceed
+// max(floor, noise_factor x the residuals' standard deviation): a trend no larger than
+// the noise around it, or than a small absolute floor, is flat. A falling line is flat.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace fg::soak {
+
+struct Sample {
+    double t_s = 0.0;  ///< seconds since the lifetime began
+    double value = 0.0;
+};
+
+struct LineFit {
+    double slope = 0.0;  ///< value per second
+    double intercept = 0.0;
+    double residual_sd = 0.0;
+    std::size_t n = 0;
+};
+
+/// nullopt for fewer than 2 samples or all at the same time.
+std::optional<LineFit> fit_line(const std::vector<Sample>& samples);
+
+struct FlatRule {
+    double warmup_s = 30.0;        ///< samples before this are not judged
+    std::size_t min_samples = 20;  ///< fewer judged samples: too short to judge
+    double floor = 0.0;            ///< a rise up to this is flat (bytes, descriptors)
+    double noise_factor = 3.0;
+};
+
+struct FlatVerdict {
+    bool judged = false;  ///< false: too few samples after the warm-up (then flat is true)
+    bool flat = true;
+    double rise = 0.0;     ///< slope x judged window
+    double allowed = 0.0;  ///< max(floor, noise_factor x residual sd)
+    LineFit fit;
+};
+
+FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule);
+
+}  // namespace fg::soak

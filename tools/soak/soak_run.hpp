@@ -1,0 +1,70 @@
+#pragma once
+// fg-soak: one soak from start to report. The tower (`firegimbal --sim`, the cameras of
+// SoakOptions, back-to-back cycles) publishes through a BrokerGate to a private mosquitto
+// on a free loopback port; its image root is a private tmpfs; the faults of the seed's
+// schedule are injected one at a time, each after its gap, held, cleared and then
+// watched until the tower recovered (recovery.hpp). At the end capture is paused, the
+// backlog drained, the daemon stopped with SIGTERM and every file reconciled with every
+// CamEvent (reconcile.hpp).
+//
+// Threads: run() on the caller's thread; the gate and the subscriber have their own.
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tools/soak/soak_options.hpp"
+#include "tools/soak/soak_report.hpp"
+
+namespace fg::soak {
+
+class SoakRun {
+  public:
+    SoakRun(SoakOptions options, std::uint64_t seed);
+    ~SoakRun();
+    /// Throws std::runtime_error when the setup fails (no root, no mosquitto).
+    SoakReport run();
+
+  private:
+    struct Parts;
+    double now_s() const;
+    void pump();
+    void wait(std::chrono::milliseconds d);
+    bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout);
+    void handle_event(const nlohmann::json& e, double t_s);
+    void handle_status(const nlohmann::json& s, double t_s);
+    void check_daemon();
+    void reconnect_subscriber();
+    FaultRecord inject(const PlannedFault& f);
+    void serial_fault(const std::string& what, std::chrono::milliseconds hold);
+    void broker_fault(FaultKind kind, std::chrono::milliseconds hold);
+    void daemon_fault(FaultKind kind, std::chrono::milliseconds hold);
+    void fifo(const std::string& line);
+    void drain_and_stop();
+    SoakReport report();
+    void fail(const std::string& why);
+
+    SoakOptions opt_;
+    std::uint64_t seed_;
+    std::chrono::steady_clock::time_point epoch_;
+    std::unique_ptr<Parts> parts_;
+    std::vector<std::string> event_ids_;
+    std::set<std::string> announced_;
+    std::optional<RecoveryWatch> watch_;
+    std::vector<FaultRecord> faults_;
+    std::vector<std::string> failures_;
+    std::optional<double> loop_lag_max_ms_;
+    bool daemon_expected_ = false;
+    bool broker_down_ = false;
+    bool drained_ = false;  ///< a Status: paused, no frame queued, no CamEvent unacknowledged
+    bool healthy_ = false;  ///< the latest live Status was healthy
+    double last_sample_s_ = -1.0;
+    double last_scan_s_ = -1.0;
+};
+
+}  // namespace fg::soak

@@ -1,0 +1,108 @@
+#include "tools/soak/soak_tower.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace fg::soak {
+
+namespace fs = std::filesystem;
+
+std::optional<double> rss_mib(int pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (!line.starts_with("VmRSS:")) continue;
+        std::istringstream fields(line.substr(6));
+        double kib = 0.0;
+        if (fields >> kib) return kib / 1024.0;
+    }
+    return std::nullopt;
+}
+
+std::optional<int> open_fds(int pid) {
+    std::error_code ec;
+    fs::directory_iterator it("/proc/" + std::to_string(pid) + "/fd", ec);
+    if (ec) return std::nullopt;
+    int n = 0;
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+        if (ec) return std::nullopt;
+        ++n;
+    }
+    return n;
+}
+
+SoakTower::SoakTower(fs::path dir, std::string ini) : dir_(std::move(dir)), ini_(std::move(ini)) {}
+
+void SoakTower::start(double t_s) {
+    fg::test::write_file(config_path(), ini_);
+    process_ = fg::test::Process::spawn(
+        {fg::test::bin_path("firegimbal"), "--sim", "-c", config_path().string()}, log_path());
+    Life life;
+    life.summary.start_s = t_s;
+    life.summary.end_s = t_s;
+    lives_.push_back(std::move(life));
+    live_ = true;
+}
+
+bool SoakTower::running() {
+    return live_ && process_.running();
+}
+
+std::optional<int> SoakTower::stop(int sig, std::chrono::milliseconds timeout, double t_s,
+                                   const std::string& why) {
+    if (!live_) return std::nullopt;
+    if (process_.running()) process_.signal(sig);
+    const auto code = process_.wait_exit(timeout);
+    auto& s = lives_.back().summary;
+    s.end_s = t_s;
+    s.end = why + (code ? " (exit " + std::to_string(*code) + ")" : " (did not exit)");
+    live_ = false;
+    return code;
+}
+
+void SoakTower::sample(double t_s) {
+    if (!running()) return;
+    const auto rss = rss_mib(process_.pid());
+    const auto fds = open_fds(process_.pid());
+    if (!rss || !fds) return;
+    auto& life = lives_.back();
+    const double t = t_s - life.summary.start_s;
+    if (t < 1.0) return;  // still exec'ing and loading: not the daemon's own memory yet
+    life.rss_mib.push_back({t, *rss});
+    life.fds.push_back({t, static_cast<double>(*fds)});
+    life.summary.end_s = t_s;
+}
+
+void SoakTower::on_status(const nlohmann::json& status) {
+    if (!live_) return;
+    const auto c = status.find("counters");
+    if (c == status.end() || !c->is_object()) return;
+    auto& s = lives_.back().summary;
+    s.cycles = c->value("cycles_completed", s.cycles);
+    s.frames_saved = c->value("frames_saved", s.frames_saved);
+    s.frames_failed = c->value("frames_failed", s.frames_failed);
+    s.events_dropped = c->value("events_dropped", s.events_dropped);
+    s.journal_records_skipped = c->value("journal_records_skipped", s.journal_records_skipped);
+}
+
+std::vector<Lifetime> SoakTower::lifetimes(const FlatRule& rss_rule,
+                                           const FlatRule& fd_rule) const {
+    std::vector<Lifetime> out;
+    for (const auto& life : lives_) {
+        Lifetime l = life.summary;
+        l.samples = life.rss_mib.size();
+        if (!life.rss_mib.empty()) {
+            l.rss_first_mib = life.rss_mib.front().value;
+            l.rss_last_mib = life.rss_mib.back().value;
+            l.fds_first = static_cast<int>(life.fds.front().value);
+            l.fds_last = static_cast<int>(life.fds.back().value);
+        }
+        l.rss = judge_flat(life.rss_mib, rss_rule);
+        l.fds = judge_flat(life.fds, fd_rule);
+        if (l.end.empty()) l.end = "running";
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
+}  // namespace fg::soak

@@ -1,0 +1,59 @@
+#pragma once
+// fg-soak: the daemon under soak (`firegimbal --sim`) and what is measured of each of its
+// lifetimes: RSS and open descriptors from /proc every second, and the counters of the
+// last Status it published.
+//
+// Threads: the driver's thread only.
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tests/support/process.hpp"
+#include "tools/soak/flat_fit.hpp"
+#include "tools/soak/soak_report.hpp"
+
+namespace fg::soak {
+
+class SoakTower {
+  public:
+    /// The INI goes to dir/firegimbal.ini, the daemon's output to dir/firegimbal.log.
+    SoakTower(std::filesystem::path dir, std::string ini);
+
+    /// Starts a new lifetime at soak time t_s.
+    void start(double t_s);
+    bool running();
+    /// Sends `sig` and waits up to `timeout` for the exit; ends the lifetime as `why`.
+    /// Returns the exit code (128 + signal when killed), nullopt when it did not exit.
+    std::optional<int> stop(int sig, std::chrono::milliseconds timeout, double t_s,
+                            const std::string& why);
+    /// One RSS and descriptor sample of the running daemon at soak time t_s.
+    void sample(double t_s);
+    /// A live Status of the current lifetime.
+    void on_status(const nlohmann::json& status);
+    /// The lifetimes so far, each judged by the rules.
+    std::vector<Lifetime> lifetimes(const FlatRule& rss_mib, const FlatRule& fds) const;
+    std::filesystem::path log_path() const { return dir_ / "firegimbal.log"; }
+    std::filesystem::path config_path() const { return dir_ / "firegimbal.ini"; }
+
+  private:
+    struct Life {
+        Lifetime summary;
+        std::vector<Sample> rss_mib, fds;
+    };
+    std::filesystem::path dir_;
+    std::string ini_;
+    fg::test::Process process_;
+    std::vector<Life> lives_;
+    bool live_ = false;
+};
+
+/// VmRSS of `pid` in MiB from /proc; nullopt when it cannot be read.
+std::optional<double> rss_mib(int pid);
+/// Entries of /proc/<pid>/fd; nullopt when it cannot be read.
+std::optional<int> open_fds(int pid);
+
+}  // namespace fg::soak
