@@ -28,14 +28,15 @@ RecoveryWatch::RecoveryWatch(FaultRecord record, double t_s, UnixMs wall_ms)
 }
 
 void RecoveryWatch::on_event(double t_s, UnixMs trigger_ms) {
-    const double after = std::max(0.0, t_s - record_.cleared_s);
+    if (t_s < record_.cleared_s) return;  // arrived before the clear: not a recovery
+    const double after = t_s - record_.cleared_s;
     if (!record_.to_event_s) record_.to_event_s = after;
     if (!record_.to_frame_s && trigger_ms > cleared_wall_ms_) record_.to_frame_s = after;
 }
 
 void RecoveryWatch::on_status(double t_s, bool healthy) {
-    if (healthy && !record_.to_healthy_s)
-        record_.to_healthy_s = std::max(0.0, t_s - record_.cleared_s);
+    if (t_s < record_.cleared_s) return;  // the state from before the clear
+    if (healthy && !record_.to_healthy_s) record_.to_healthy_s = t_s - record_.cleared_s;
 }
 
 }  // namespace fg::soak

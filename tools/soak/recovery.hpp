@@ -38,7 +38,8 @@ class RecoveryWatch {
   public:
     /// The fault was cleared at `t_s` (soak seconds), wall clock `wall_ms`.
     RecoveryWatch(FaultRecord record, double t_s, UnixMs wall_ms);
-    /// A CamEvent arrived at t_s whose frame was triggered at `trigger_ms`.
+    /// A CamEvent arrived at t_s whose frame was triggered at `trigger_ms`; what arrived
+    /// before the clear is ignored (it tells nothing of the recovery).
     void on_event(double t_s, UnixMs trigger_ms);
     /// A live (not retained) Status arrived at t_s.
     void on_status(double t_s, bool healthy);

@@ -82,6 +82,13 @@ void lifetime_table(std::ostringstream& out, const std::vector<Lifetime>& lives)
 
 }  // namespace
 
+std::uint64_t SoakReport::frames_failed() const {
+    std::uint64_t n = 0;
+    for (const auto& l : lifetimes)
+        n += l.frames_failed;
+    return n;
+}
+
 std::uint64_t SoakReport::cycles() const {
     std::uint64_t n = 0;
     for (const auto& l : lifetimes)
@@ -92,17 +99,24 @@ std::uint64_t SoakReport::cycles() const {
 std::string to_markdown(const SoakReport& r) {
     const auto& c = r.reconciliation;
     std::ostringstream out;
-    out << "## Soak report: " << (r.passed() ? "PASSED" : "FAILED") << "\n\n"
-        << "| | |\n| --- | --- |\n"
-        << "| duration | " << fixed(r.actual_s) << " s (planned " << fixed(r.planned_s)
-        << " s) |\n| seed | " << r.seed << " |\n| cameras | " << r.cameras.size()
-        << " |\n| cycles | " << r.cycles() << " |\n| frames saved (files) | " << c.files
-        << " |\n| CamEvents delivered (distinct ids) | " << c.events_unique << " ("
-        << c.events_received << " received) |\n| counted drops | " << c.counted_drops
-        << " |\n| reconciliation | " << c.verdict << " |\n| faults injected | " << r.faults.size()
-        << " |\n| largest control-loop latency | "
-        << (r.loop_lag_max_ms ? fixed(*r.loop_lag_max_ms) + " ms" : std::string("not reported"))
-        << " |\n| daemon lifetimes | " << r.lifetimes.size() << " |\n";
+    const auto row = [&out](const std::string& key, const std::string& value) {
+        out << "| " << key << " | " << value << " |\n";
+    };
+    out << "## Soak report: " << (r.passed() ? "PASSED" : "FAILED") << "\n\n| | |\n| --- | --- |\n";
+    row("duration", fixed(r.actual_s) + " s (planned " + fixed(r.planned_s) + " s)");
+    row("seed", std::to_string(r.seed));
+    row("cameras", std::to_string(r.cameras.size()));
+    row("cycles", std::to_string(r.cycles()));
+    row("frames saved (files)", std::to_string(c.files));
+    row("frames failed (counted by the daemon)", std::to_string(r.frames_failed()));
+    row("CamEvents delivered (distinct ids)",
+        std::to_string(c.events_unique) + " (" + std::to_string(c.events_received) + " received)");
+    row("counted drops", std::to_string(c.counted_drops));
+    row("reconciliation", c.verdict);
+    row("faults injected", std::to_string(r.faults.size()));
+    row("largest control-loop latency",
+        r.loop_lag_max_ms ? fixed(*r.loop_lag_max_ms) + " ms" : std::string("not reported"));
+    row("daemon lifetimes", std::to_string(r.lifetimes.size()));
     fault_tables(out, r.faults);
     lifetime_table(out, r.lifetimes);
     out << "\nRules: " << r.recovery_rule << " " << r.rss_rule << " " << r.fd_rule << "\n";
@@ -145,6 +159,7 @@ Json to_json(const SoakReport& r) {
             {"cameras", r.cameras},
             {"cycles", r.cycles()},
             {"frames_saved", c.files},
+            {"frames_failed", r.frames_failed()},
             {"events_received", c.events_received},
             {"events_unique", c.events_unique},
             {"counted_drops", c.counted_drops},

@@ -44,7 +44,8 @@ struct SoakReport {
     std::vector<std::string> failures;      ///< empty: the soak passed
 
     bool passed() const { return failures.empty(); }
-    std::uint64_t cycles() const;
+    std::uint64_t cycles() const;         ///< summed over the lifetimes
+    std::uint64_t frames_failed() const;  ///< summed over the lifetimes
 };
 
 std::string to_markdown(const SoakReport& r);

@@ -28,8 +28,8 @@ constexpr const char* kTower = "T01";
 constexpr int kKeepaliveS = 5;  // the smallest [mqtt] keepalive_s: a freeze is seen soonest
 // A frozen link is noticed after about 2.6 x keepalive (docs/configuration.md).
 constexpr milliseconds kFreezeBase{kKeepaliveS * 2600};
-const FlatRule kRssRule{30.0, 20, 4.0, 3.0};  // MiB
-const FlatRule kFdRule{30.0, 20, 3.0, 3.0};
+const FlatRule kRssRule{15.0, 15, 4.0, 3.0};  // MiB
+const FlatRule kFdRule{15.0, 15, 3.0, 3.0};
 
 std::vector<std::string> camera_names(int n) {
     static const std::vector<std::string> names{"RGB",  "NIR",  "ACR",  "CAM4",
@@ -215,7 +215,7 @@ void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
     daemon_expected_ = true;
 }
 
-FaultRecord SoakRun::inject(const PlannedFault& f) {
+RecoveryWatch SoakRun::inject(const PlannedFault& f) {
     FaultRecord r;
     r.kind = f.kind;
     r.injected_s = now_s();
@@ -247,7 +247,7 @@ FaultRecord SoakRun::inject(const PlannedFault& f) {
             daemon_fault(f.kind, f.hold);
             break;
     }
-    return r;
+    return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now
 }
 
 void SoakRun::drain_and_stop() {
@@ -287,8 +287,7 @@ SoakReport SoakRun::run() {
         const double gap_s = std::chrono::duration<double>(f.gap).count();
         if (now_s() + gap_s >= end_s) break;
         wait(f.gap);
-        const FaultRecord r = inject(f);
-        watch_.emplace(r, now_s(), wall_ms());
+        watch_.emplace(inject(f));
         wait_until([this] { return watch_->done(); }, opt_.recovery_timeout);
         faults_.push_back(watch_->record());
         watch_.reset();
@@ -317,7 +316,7 @@ SoakReport SoakRun::report() {
         std::to_string(opt_.recovery_timeout.count()) + " s fails the soak.";
     r.rss_rule =
         "RSS and open descriptors: a least-squares line through each daemon lifetime's "
-        "once-a-second samples after its first 30 s (at least 20 samples); its rise over "
+        "once-a-second samples after its first 15 s (at least 15 samples); its rise over "
         "that window must not exceed max(4 MiB, 3 x the residuals' standard deviation)";
     r.fd_rule = "for RSS, max(3, 3 x the residuals' standard deviation) for descriptors.";
     r.faults = faults_;

@@ -40,7 +40,8 @@ class SoakRun {
     void handle_status(const nlohmann::json& s, double t_s);
     void check_daemon();
     void reconnect_subscriber();
-    FaultRecord inject(const PlannedFault& f);
+    /// Injects, holds and clears the fault; returns the watch of its recovery.
+    RecoveryWatch inject(const PlannedFault& f);
     void serial_fault(const std::string& what, std::chrono::milliseconds hold);
     void broker_fault(FaultKind kind, std::chrono::milliseconds hold);
     void daemon_fault(FaultKind kind, std::chrono::milliseconds hold);
