@@ -87,14 +87,14 @@ fg_add_tests(unit "fg_app")
 fg_add_tests(integration "fg_app;fg_io;fg_sim")
 fg_add_tests(e2e "fg_core")
 
-# fg-soak (tools/soak): its pure logic's unit tests, and a 20 s soak with two faults so the
+# fg-soak (tools/soak): its pure logic's unit tests, and a 20 s soak with three faults so the
 # driver cannot rot (`make soak` runs the long one; docs/reliability.md, Soak).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tools/soak ${PROJECT_BINARY_DIR}/tools/soak)
 target_link_libraries(soak_logic_test PRIVATE fg_soak_logic)
-add_test(NAME e2e.Soak.ATwentySecondSoakWithTwoFaultsReconcilesEveryCamEvent
+add_test(NAME e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent
          COMMAND fg-soak --duration 20s --seed 11 --gap 3-4 --hold 1-2
-                 --faults daemon_kill,broker_kill --out ${PROJECT_BINARY_DIR}/soak-smoke)
-set_tests_properties(e2e.Soak.ATwentySecondSoakWithTwoFaultsReconcilesEveryCamEvent PROPERTIES
+                 --faults camera_off,daemon_kill,broker_kill --out ${PROJECT_BINARY_DIR}/soak-smoke)
+set_tests_properties(e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent PROPERTIES
                      LABELS e2e RUN_SERIAL TRUE TIMEOUT 300 ${FG_FIXTURE_PROPERTIES})
 
 # The install rules put the three programs and the demo image where GNUInstallDirs says.

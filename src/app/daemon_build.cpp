@@ -143,7 +143,8 @@ void Daemon::build_cameras() {
     const auto scene = make_rendered_scene(c.sim);
     for (const CameraConfig& cam : cameras_to_run(c, opt_.sim)) {
         const CameraBackend backend = effective_backend(cam, RunContext{.sim = opt_.sim});
-        cameras_.push_back(make_camera(cam, backend, scene, heading));
+        cameras_.push_back(
+            make_camera(cam, backend, scene, heading, sim_ ? sim_->camera_power() : nullptr));
         cameras_online_[cam.name] = false;
     }
 }

@@ -72,10 +72,10 @@ TEST(FaultSchedule, OnlyTheNamedKindsAreInjected) {
 
 TEST(FaultSchedule, AnUnknownFaultNameIsRefusedNamingItAndTheAllowedOnes) {
     try {
-        parse_fault_list("daemon_kill,camera_off");
-        FAIL() << "accepted camera_off";
+        parse_fault_list("daemon_kill,lens_fog");
+        FAIL() << "accepted lens_fog";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("'camera_off'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'lens_fog'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("serial_silence"), std::string::npos) << e.what();
     }
 }

@@ -8,10 +8,11 @@ namespace fg::soak {
 
 namespace {
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 9> kNames{{
+constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kNames{{
     {FaultKind::SerialSilence, "serial_silence"},
     {FaultKind::SerialGarble, "serial_garble"},
     {FaultKind::SerialStall, "serial_stall"},
+    {FaultKind::CameraOff, "camera_off"},
     {FaultKind::BrokerKill, "broker_kill"},
     {FaultKind::BrokerStop, "broker_stop"},
     {FaultKind::BrokerFreeze, "broker_freeze"},

@@ -22,6 +22,7 @@ enum class FaultKind {
     SerialSilence,  ///< `[sim] control_fifo`: `silence on` ... `silence off`
     SerialGarble,   ///< `garble on` ... `garble off`
     SerialStall,    ///< `stall on` ... `stall off`
+    CameraOff,      ///< `camera NAME off` ... `camera NAME on`, the cameras in turn
     BrokerKill,     ///< SIGKILL, restarted without persistence after `hold`
     BrokerStop,     ///< SIGTERM, restarted without persistence after `hold`
     BrokerFreeze,   ///< SIGSTOP for 1.5 x keepalive + `hold`, then SIGCONT

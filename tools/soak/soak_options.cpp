@@ -94,8 +94,9 @@ std::string soak_usage() {
            "injecting faults from the seed (printed; --seed N repeats a soak), and writes\n"
            "report.md and report.json to --out. Exit 0: passed, 1: failed, 2: bad usage or\n"
            "setup. Needs root (a private mount namespace for the tmpfs). Faults: "
-           "serial_silence, serial_garble, serial_stall, broker_kill, broker_stop,\n"
-           "broker_freeze, disk_full, daemon_kill, daemon_term. docs/reliability.md, Soak.\n";
+           "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
+           "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term.\n"
+           "docs/reliability.md, Soak.\n";
 }
 
 }  // namespace fg::soak

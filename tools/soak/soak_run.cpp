@@ -232,6 +232,14 @@ RecoveryWatch SoakRun::inject(const PlannedFault& f) {
         case FaultKind::SerialStall:
             serial_fault("stall", f.hold);
             break;
+        case FaultKind::CameraOff: {
+            const auto cams = camera_names(opt_.cameras);
+            const std::string camera = cams[faults_.size() % cams.size()];
+            fifo("camera " + camera + " off");
+            wait(f.hold);
+            fifo("camera " + camera + " on");
+            break;
+        }
         case FaultKind::BrokerKill:
         case FaultKind::BrokerStop:
         case FaultKind::BrokerFreeze:
@@ -309,7 +317,8 @@ SoakReport SoakRun::report() {
     r.actual_s = now_s();
     r.cameras = camera_names(opt_.cameras);
     r.recovery_rule =
-        "Recovery: from the fault's clear (the serial line off, the broker back and reachable, "
+        "Recovery: from the fault's clear (the serial line off, the camera on, the broker back and "
+        "reachable, "
         "the ballast deleted, the daemon started again) to the later of the first CamEvent of a "
         "frame triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +

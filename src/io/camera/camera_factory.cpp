@@ -7,7 +7,8 @@ namespace fg {
 
 std::unique_ptr<Camera> make_camera(const CameraConfig& camera, CameraBackend backend,
                                     std::shared_ptr<const SimScene> scene,
-                                    std::function<double()> heading_source) {
+                                    std::function<double()> heading_source,
+                                    std::shared_ptr<const SimCameraPower> power) {
     switch (backend) {
         case CameraBackend::Sim: {
             SimCameraSettings s{.name = camera.name,
@@ -15,7 +16,8 @@ std::unique_ptr<Camera> make_camera(const CameraConfig& camera, CameraBackend ba
                                 .width = camera.width,
                                 .height = camera.height,
                                 .rotate = camera.rotate,
-                                .scene = std::move(scene)};
+                                .scene = std::move(scene),
+                                .power = std::move(power)};
             return std::make_unique<SimCamera>(std::move(s), std::move(heading_source));
         }
         case CameraBackend::Aravis:  // device_id and discovery: core/config_check

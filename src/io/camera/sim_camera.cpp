@@ -75,18 +75,45 @@ SimCamera::Stats SimCamera::stats() const {
 // Camera thread.
 void SimCamera::run(std::stop_token stop) {
     if (handlers_.on_state) handlers_.on_state(true, "");
+    bool powered = true;
+    const auto power_now = [&] { return !settings_.power || settings_.power->on(settings_.name); };
     for (;;) {
         TriggerTag tag;
         {
             std::unique_lock lock(mutex_);
-            wake_.wait(lock, stop, [&] { return !pending_.empty(); });
+            const auto ready = [&] { return !pending_.empty() || power_now() != powered; };
+            if (settings_.power) {
+                // The switch has no event to wait on: look at it every kPowerPoll.
+                wake_.wait_for(lock, stop, kPowerPoll, ready);
+            } else {
+                wake_.wait(lock, stop, ready);
+            }
             if (stop.stop_requested()) break;
+            if (power_now() != powered) {
+                powered = !powered;
+                follow_power(lock, powered);
+                continue;
+            }
+            if (pending_.empty()) continue;
             tag = pending_.front();
             pending_.pop_front();
         }
         deliver(tag);
     }
     if (handlers_.on_state) handlers_.on_state(false, "stopped");
+}
+
+// Camera thread, mutex_ held.
+void SimCamera::follow_power(std::unique_lock<std::mutex>& lock, bool on) {
+    accepting_ = on;
+    if (!on) {
+        dropped_ += pending_.size();
+        pending_.clear();
+    }
+    online_ = on;
+    lock.unlock();  // the handler posts to the control thread, which may call trigger()
+    spdlog::info("sim camera {}: switched {}", settings_.name, on ? "on" : "off");
+    if (handlers_.on_state) handlers_.on_state(on, on ? "" : "switched off (sim control)");
 }
 
 // Camera thread. Nothing escapes: a failure is counted and logged (rate-limited).

@@ -1,7 +1,8 @@
 #pragma once
 // Camera backend that renders a SimScene (io/camera/sim_scene.hpp; the app
 // wires in the sim library's landscape) at the gimbal's actual heading when
-// triggered: the demo's and the tests' camera.
+// triggered: the demo's and the tests' camera. With a power switch
+// (io/camera/sim_camera_power) it can be switched off and on, as a failing camera.
 //
 // Threads: one worker thread per camera renders and runs the handlers;
 // trigger() and the accessors may be called from any thread and never block
@@ -15,6 +16,7 @@
 // called are discarded and counted.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -26,6 +28,7 @@
 
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
+#include "io/camera/sim_camera_power.hpp"
 #include "io/camera/sim_scene.hpp"
 
 namespace fg {
@@ -37,11 +40,15 @@ struct SimCameraSettings {
     std::uint32_t height = 1024;            ///< rendered rows, 1..scene->max_side()
     Rotation rotate = Rotation::Ccw90;      ///< copied into every Frame
     std::shared_ptr<const SimScene> scene;  ///< what it sees; required, shared by cameras
+    /// Its power switch (`camera NAME off|on`, io/camera/sim_camera_power); null: always on.
+    std::shared_ptr<const SimCameraPower> power;
 };
 
 class SimCamera final : public Camera {
   public:
     static constexpr std::size_t kMaxPending = 16;
+    /// How often a camera with a power switch looks at it.
+    static constexpr std::chrono::milliseconds kPowerPoll{50};
 
     struct Stats {
         std::uint64_t frames_delivered = 0;
@@ -73,6 +80,9 @@ class SimCamera final : public Camera {
   private:
     void run(std::stop_token stop);
     void deliver(const TriggerTag& tag);
+    /// Follows the power switch: reports offline (dropping what is pending) or online
+    /// again; worker thread, mutex_ held by the caller's lock, released for the handler.
+    void follow_power(std::unique_lock<std::mutex>& lock, bool on);
     Frame make_frame(const TriggerTag& tag) const;
 
     const SimCameraSettings settings_;
