@@ -108,6 +108,10 @@ void Mosquitto::resume() {
     paused_ = false;
 }
 
+void Mosquitto::reload() {
+    process_.signal(SIGHUP);
+}
+
 bool Mosquitto::running() {
     return process_.running();
 }

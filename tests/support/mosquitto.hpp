@@ -43,6 +43,9 @@ class Mosquitto {
     /// SIGSTOP / SIGCONT: the broker freezes, TCP connections stay open.
     void pause();
     void resume();
+    /// SIGHUP: the broker re-reads its config and password file; mosquitto 2 then
+    /// disconnects every client whose login the new file no longer accepts.
+    void reload();
     bool running();
 
     /// Adds (or replaces) user's password in a mosquitto password file (mosquitto_passwd).
