@@ -154,6 +154,10 @@ void BrokerSession::pump() {
     }
 }
 
+void BrokerSession::rewrite_journal() {
+    journal_result(store_->rewrite(outbox_.snapshot(), outbox_.next_seq()));
+}
+
 void BrokerSession::on_connected() {
     state_.connected = true;
     state_.uri = link_->current_uri();

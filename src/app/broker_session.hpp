@@ -71,6 +71,9 @@ class BrokerSession {
     BrokerState broker_state() const { return state_; }
     /// The outbox journal (start-up reconcile reads and extends its per-camera watermarks).
     OutboxStore& journal() { return *store_; }
+    /// The journal file was lost (OutboxStore::lost()): writes the outbox there again.
+    /// Control thread.
+    void rewrite_journal();
 
   private:
     void restore_from_journal();

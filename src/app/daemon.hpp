@@ -82,6 +82,8 @@ class Daemon {
     void check_serial_claimed();
     void on_disk_full(std::uint64_t bytes);
     void on_storage_swept(const StorageStats& stats);
+    void on_storage_read_only();
+    void check_storage_root();
     void arm_retention_timer();
     void build_serial();
     void build_capture();
@@ -156,6 +158,10 @@ class Daemon {
     /// Set by a write that failed for want of space (the bytes it needed): capture is held
     /// until a sweep sees room again. Control thread.
     std::optional<std::uint64_t> disk_full_;
+    /// Set by a write that failed with EROFS: capture is held until a sweep finds the
+    /// filesystem writable again. Control thread.
+    bool read_only_ = false;
+    int sweeps_while_read_only_ = 0;
     bool storage_checked_ = false;           ///< the first sweep (the min_free warning) is done
     std::unique_ptr<FrameDisplay> display_;  // --display; before pool_: outlives its workers
     std::unique_ptr<EncoderPool> pool_;

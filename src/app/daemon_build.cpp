@@ -110,6 +110,7 @@ void Daemon::build_encoder_pool() {
                 retention->abandoned(bytes);
                 if (err == ENOSPC || err == EDQUOT)
                     boost::asio::post(io_, [this, bytes] { on_disk_full(bytes); });
+                if (err == EROFS) boost::asio::post(io_, [this] { on_storage_read_only(); });
             }});
 }
 

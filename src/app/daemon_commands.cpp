@@ -120,6 +120,7 @@ std::optional<std::string> Daemon::run_homing() {
 void Daemon::update_camera_hold() {
     const bool any = std::any_of(cameras_online_.begin(), cameras_online_.end(),
                                  [](const auto& cam) { return cam.second; });
+    if (read_only_) return capture_->set_daemon_hold("storage read-only");
     if (disk_full_) return capture_->set_daemon_hold("disk full");
     std::string reason = clock_hold_reason(live_.clock);
     if (reason.empty() && !any) reason = "no camera online";

@@ -93,6 +93,47 @@ void Daemon::on_disk_full(std::uint64_t bytes) {
     update_camera_hold();  // the failure's own record_error (posted next) publishes Status
 }
 
+// A write failed with EROFS: the filesystem is read-only (the kernel remounts ext4
+// read-only after an I/O error, errors=remount-ro). Every frame would fail the same
+// way, so capture is held (Status capture_held "storage read-only") until a sweep
+// finds it writable again; nothing saved is touched.
+void Daemon::on_storage_read_only() {
+    if (read_only_) return;
+    read_only_ = true;
+    sweeps_while_read_only_ = 0;
+    spdlog::error(
+        "storage: the filesystem of {} is read-only: capture held until it is writable "
+        "again (checked every {} s; MQTT, telemetry and Status go on)",
+        opt_.config.storage.root, kRetentionSweep.count());
+    update_camera_hold();
+}
+
+// The root deleted while running (rm -rf, or its filesystem unmounted and a repaired
+// one mounted in its place): the open journal and lock file went with it, so CamEvents
+// journaled from now on would be lost at the next start and a second daemon would not
+// be refused. The root is recreated (the image writer already recreates camera folders),
+// the journal written there again from memory and the lock taken again. Control thread.
+void Daemon::check_storage_root() {
+    const bool journal_lost = broker_ && broker_->journal().lost();
+    const bool lock_lost = !locks_.empty() && locks_.front().lost();
+    if (!journal_lost && !lock_lost) return;
+    const std::string& root = opt_.config.storage.root;
+    spdlog::error(
+        "storage: {} (its outbox journal or instance lock) was deleted or replaced while running: "
+        "recreating it, writing the journal again and taking the lock again",
+        root);
+    std::error_code ec;
+    fs::create_directories(root, ec);
+    if (ec) return record_error("storage: cannot recreate " + root + ": " + ec.message());
+    if (journal_lost) broker_->rewrite_journal();
+    if (!lock_lost) return;
+    try {
+        locks_.front() = InstanceLock(root);
+    } catch (const std::exception& e) {
+        record_error(std::string("storage: instance lock not taken again: ") + e.what());
+    }
+}
+
 void Daemon::on_storage_swept(const StorageStats& stats) {
     const std::uint64_t min_free = retention_limits(opt_.config).min_free_bytes;
     if (!storage_checked_) {
@@ -106,6 +147,15 @@ void Daemon::on_storage_swept(const StorageStats& stats) {
                 mib(*stats.free_bytes), opt_.config.storage.root, mib(min_free),
                 opt_.config.storage.root, mib(min_free));
         }
+    }
+    // The first sweep may have looked before the failure: only a later one counts.
+    if (read_only_ && ++sweeps_while_read_only_ >= 2 && stats.free_bytes && !stats.read_only) {
+        spdlog::info("storage: the filesystem of {} is writable again: capture resumes",
+                     opt_.config.storage.root);
+        read_only_ = false;
+        check_storage_root();  // a repaired filesystem mounted anew: the journal is not on it
+        update_camera_hold();
+        publish_status();
     }
     if (!disk_full_) return;
     // Room for a cycle (one frame per camera) and one more: resuming for a single frame
@@ -123,7 +173,8 @@ void Daemon::arm_retention_timer() {
     retention_timer_.expires_after(kRetentionSweep);
     retention_timer_.async_wait([this](const boost::system::error_code& ec) {
         if (ec) return;
-        retention_->request_sweep();
+        check_storage_root();
+        retention_->request_sweep(read_only_);
         arm_retention_timer();
     });
 }

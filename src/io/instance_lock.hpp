@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/posix_file.hpp"
 #include "io/unique_fd.hpp"
 
 namespace fg {
@@ -44,6 +45,9 @@ class InstanceLock {
     InstanceLock& operator=(InstanceLock&&) noexcept = default;
 
     const std::filesystem::path& path() const { return path_; }
+    /// The lock file was deleted or replaced under us (its folder removed): the lock
+    /// then guards nothing a second daemon would see; take a new one.
+    bool lost() const { return !still_at_path(fd_.get(), path_); }
 
   private:
     std::filesystem::path path_;

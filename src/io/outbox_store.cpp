@@ -142,6 +142,12 @@ bool OutboxStore::wants_compaction() const {
     return dead_ >= compact_after_ && dead_ >= live_ && dead_ >= retry_compaction_at_;
 }
 
+std::string OutboxStore::rewrite(const std::vector<OutboxMessage>& live, std::uint64_t next_seq) {
+    if (auto [err, warning] = create_folders(ops_, dir_); !err.empty())
+        return "outbox folder " + dir_.string() + ": " + err;
+    return compact(live, next_seq);
+}
+
 std::string OutboxStore::compact(const std::vector<OutboxMessage>& live, std::uint64_t next_seq) {
     std::string text = journal_next_seq_record(next_seq);
     for (const auto& [camera, unix_ms] : announced_)

@@ -75,6 +75,11 @@ class OutboxStore {
     bool wants_compaction() const;
     /// Rewrites the journal holding exactly `live` (temp file, fsync, rename).
     std::string compact(const std::vector<OutboxMessage>& live, std::uint64_t next_seq);
+    /// The open journal is no longer the file at path() (deleted with its folder, or its
+    /// filesystem replaced): what is appended now would be lost at the next start.
+    bool lost() const { return fd_.valid() && !still_at_path(fd_.get(), path_); }
+    /// After lost(): creates the folder again and writes `live` there (as compact()).
+    std::string rewrite(const std::vector<OutboxMessage>& live, std::uint64_t next_seq);
 
     /// Why opening could not compact the journal, or not even create its folder (a full
     /// disk): the daemon still starts, appending to the old journal or, failing that,

@@ -71,6 +71,13 @@ const FileOps& FileOps::system() {
     return ops;
 }
 
+bool still_at_path(int fd, const std::filesystem::path& path) {
+    struct stat open_file {};
+    struct stat named {};
+    if (::fstat(fd, &open_file) != 0 || ::stat(path.c_str(), &named) != 0) return false;
+    return open_file.st_dev == named.st_dev && open_file.st_ino == named.st_ino;
+}
+
 std::string errno_text(int err) {
     return std::error_code(err, std::generic_category()).message();
 }

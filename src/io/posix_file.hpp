@@ -63,6 +63,11 @@ struct DurableTarget {
 /// The errno's text ("No space left on device").
 std::string errno_text(int err);
 
+/// Whether the open file `fd` is still the one named `path` (same device and inode):
+/// false when the name was deleted (rm -rf of its folder) or now leads to another file
+/// (the filesystem unmounted and a repaired one mounted in its place).
+bool still_at_path(int fd, const std::filesystem::path& path);
+
 /// Writes all bytes (retrying short writes and EINTR); returns 0 or the errno.
 int write_all(const FileOps& ops, int fd, std::span<const std::uint8_t> bytes);
 int write_all(const FileOps& ops, int fd, std::string_view bytes);

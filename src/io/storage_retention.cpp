@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stop_token>
 #include <thread>
+#include <utility>
 
 #include "core/unannounced_files.hpp"  // saved_file_timestamp
 #include "io/posix_file.hpp"           // errno_text
@@ -46,13 +47,17 @@ struct StorageRetention::Impl {
     std::mutex wake_mu;
     std::condition_variable_any wake;
     bool sweep_wanted = false;  // guarded by wake_mu
+    bool check_writes = false;  // guarded by wake_mu
     std::jthread thread;        // last: started after everything above exists
 };
 
 std::vector<RetentionPlan::Deletion> StorageRetention::Impl::plan(
     std::uint64_t incoming, bool reserve, const std::optional<FilesystemSpace>& space) {
     std::lock_guard lock(mu);
-    if (space) counts.free_bytes = space->free_bytes;
+    if (space) {
+        counts.free_bytes = space->free_bytes;
+        counts.read_only = space->read_only;
+    }
     std::vector<RetentionPlan::Deletion> doomed;
     if (limits.any()) {
         RetentionState state{index.total_bytes() + reserved, std::nullopt, unix_now_ms(), incoming};
@@ -112,8 +117,13 @@ void StorageRetention::Impl::run(std::stop_token stop) {
     std::unique_lock lock(wake_mu);
     while (wake.wait(lock, stop, [this] { return sweep_wanted; })) {
         sweep_wanted = false;
+        const bool probe = std::exchange(check_writes, false);
         lock.unlock();
         enforce(0, false);
+        if (probe && !accepts_writes(root)) {
+            std::lock_guard counts_lock(mu);
+            counts.read_only = true;
+        }
         if (handlers.on_swept) handlers.on_swept(snapshot());
         lock.lock();
     }
@@ -168,10 +178,11 @@ void StorageRetention::set_limits(RetentionLimits limits) {
     request_sweep();  // tighter limits take effect now, not at the next write
 }
 
-void StorageRetention::request_sweep() {
+void StorageRetention::request_sweep(bool check_writes) {
     {
         std::lock_guard lock(impl_->wake_mu);
         impl_->sweep_wanted = true;
+        impl_->check_writes = impl_->check_writes || check_writes;
     }
     impl_->wake.notify_one();
 }

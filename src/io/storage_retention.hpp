@@ -42,6 +42,7 @@ struct StorageStats {
     std::uint64_t undelivered_deleted = 0;    ///< deleted while their CamEvent was in the outbox
     std::uint64_t used_bytes = 0;             ///< the indexed images' bytes
     std::optional<std::uint64_t> free_bytes;  ///< at the last check; nullopt before / unknown
+    bool read_only = false;                   ///< the root's filesystem, at the last check
     std::size_t files = 0;
 };
 
@@ -71,7 +72,8 @@ class StorageRetention {
     /// Control thread (SIGHUP reload): new limits, enforced by a sweep at once.
     void set_limits(RetentionLimits limits);
     /// Any thread: wake the retention thread for one sweep (then on_swept).
-    void request_sweep();
+    /// `check_writes`: also try to create a file in the root (StorageStats::read_only).
+    void request_sweep(bool check_writes = false);
     StorageStats stats() const;
 
   private:
