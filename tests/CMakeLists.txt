@@ -30,6 +30,7 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # TSan), whose own threads (QDBusConnection) race in Qt's allocations as TSan sees them,
 # and the window misses the test's deadlines at TSan's speed.
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
+    camera_faults_e2e_test
     display_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
