@@ -46,6 +46,46 @@ class ProcessFaults : public TowerTest {
     }
     fs::path journal() const { return tower_.storage() / ".outbox" / "outbox.journal"; }
     std::size_t saved() const { return saved_images(tower_.storage()).size(); }
+
+    // SIGKILL `delay_ms` after a reference point, polled each millisecond (wait_until's
+    // few ms would blur it): the next image's rename (`after_rename`), or else a temp
+    // file of the writer's seen in a camera folder (the write itself). A write too quick
+    // for the polling to see: the kill lands 3 s on.
+    void kill_in_the_save_path(bool after_rename, int delay_ms) {
+        const std::size_t running = saved();
+        const auto deadline = std::chrono::steady_clock::now() + 3s;
+        const auto reached = [&] {
+            return after_rename ? saved() > running : !stray_files(tower_.storage()).empty();
+        };
+        while (!reached() && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(1ms);
+        ASSERT_TRUE(reached() || !after_rename) << "capture stopped\n" << tower_.log();
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));  // the fault's timing
+        tower_.process().signal(SIGKILL);
+        ASSERT_TRUE(tower_.process().wait_exit(10s));
+    }
+
+    // The reconciliation a station makes, ids against files: every file has its
+    // CamEvent, every CamEvent names a complete file; every image decodes (those
+    // not in `checked` yet are decoded now); nothing else is left.
+    void expect_the_station_reconciles(const std::set<std::string>& checked) {
+        const Strings files = saved_images(tower_.storage());
+        EXPECT_EQ(unannounced(files, events(probe_)), Strings{});
+        const std::set<std::string> on_disk(files.begin(), files.end());
+        for (const auto& e : events(probe_)) {
+            const std::string f = e.at("file");
+            ASSERT_EQ(on_disk.count(f), 1u) << "a CamEvent for a file that is not there: " << e;
+            EXPECT_EQ(e.at("id"), "T01/" + f);
+            EXPECT_EQ(e.at("bytes").get<std::uintmax_t>(), fs::file_size(tower_.storage() / f))
+                << e;
+        }
+        Strings unchecked;
+        for (const auto& f : files)
+            if (!checked.count(f)) unchecked.push_back(f);
+        EXPECT_EQ(undecodable(tower_.storage(), unchecked, dir_.path()), Strings{});
+        EXPECT_EQ(stray_files(tower_.storage()), Strings{}) << "temp files left after a stop";
+        EXPECT_EQ(parse_outbox_journal(read_file(journal())).damaged_stretches, 0u);
+    }
 };
 
 std::size_t count_of_messages(const MqttProbe& probe, const MqttProbe::Pred& pred) {
@@ -80,23 +120,8 @@ TEST_F(ProcessFaults, ThirtySigkillsInTheSavePathLeaveNoPartialImageAndEveryFile
         ASSERT_TRUE(wait_until([&] { return saved() > before; }, 30s))
             << "kill " << kill << ": no image after the restart\n"
             << tower_.log();
-        // The reference point, polled each millisecond (wait_until's few ms would
-        // blur it): on odd kills the next image's rename, on even kills a temp file
-        // of the writer's (the write itself) seen in a camera folder.
-        const std::size_t running = saved();
-        const auto deadline = std::chrono::steady_clock::now() + 3s;
-        const auto reached = [&] {
-            return kill % 2 ? saved() > running : !stray_files(tower_.storage()).empty();
-        };
-        while (!reached() && std::chrono::steady_clock::now() < deadline)
-            std::this_thread::sleep_for(1ms);
-        // (A write too quick for the polling to see: then the kill lands 3 s on.)
-        ASSERT_TRUE(reached() || kill % 2 == 0) << "kill " << kill << ": capture stopped\n"
-                                                << tower_.log();
         const int delay = kill % 2 ? delay_ms(rng) : delay_ms(rng) / 20;
-        std::this_thread::sleep_for(std::chrono::milliseconds(delay));  // the fault's timing
-        tower_.process().signal(SIGKILL);
-        ASSERT_TRUE(tower_.process().wait_exit(10s)) << "kill " << kill;
+        ASSERT_NO_FATAL_FAILURE(kill_in_the_save_path(kill % 2 == 1, delay)) << "kill " << kill;
         if (!stray_files(tower_.storage()).empty() ||
             !unannounced(saved_images(tower_.storage()), events(probe_)).empty())
             ++mid_save;
@@ -125,22 +150,7 @@ TEST_F(ProcessFaults, ThirtySigkillsInTheSavePathLeaveNoPartialImageAndEveryFile
         << tower_.log();
     tower_.stop();
 
-    // The reconciliation a station makes: ids against files.
-    const Strings final_files = saved_images(tower_.storage());
-    EXPECT_EQ(unannounced(final_files, events(probe_)), Strings{});
-    std::set<std::string> on_disk(final_files.begin(), final_files.end());
-    for (const auto& e : events(probe_)) {
-        const std::string f = e.at("file");
-        ASSERT_EQ(on_disk.count(f), 1u) << "a CamEvent for a file that is not there: " << e;
-        EXPECT_EQ(e.at("id"), "T01/" + f);
-        EXPECT_EQ(e.at("bytes").get<std::uintmax_t>(), fs::file_size(tower_.storage() / f)) << e;
-    }
-    Strings unchecked;
-    for (const auto& f : final_files)
-        if (!checked.count(f)) unchecked.push_back(f);
-    EXPECT_EQ(undecodable(tower_.storage(), unchecked, dir_.path()), Strings{});
-    EXPECT_EQ(stray_files(tower_.storage()), Strings{}) << "temp files left after a clean stop";
-    EXPECT_EQ(parse_outbox_journal(read_file(journal())).damaged_stretches, 0u);
+    expect_the_station_reconciles(checked);
 }
 
 TEST_F(ProcessFaults, ASigtermWhileHomingWaitsExitsAtOnceWithTheJournalIntact) {
