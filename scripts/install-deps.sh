@@ -14,7 +14,7 @@ libinih-dev nlohmann-json3-dev libspdlog-dev libsystemd-dev
 libgtest-dev libgmock-dev libbenchmark-dev
 systemd lintian dpkg-dev groff-base
 mosquitto mosquitto-clients
-iproute2 procps util-linux openssl
+iproute2 procps util-linux mount e2fsprogs openssl
 libopencv-core-dev libopencv-imgproc-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils
 faketime prometheus
 "
@@ -44,6 +44,8 @@ apt-get update -q
 # shellcheck disable=SC2086
 apt-get install -y -q --no-install-recommends $missing
 
+# e2fsprogs and mount: the read-only filesystem test (tests/support/loop_ext4) makes an ext4
+# image and loop-mounts it.
 # prometheus is here only for /usr/bin/promtool (tests/e2e/reload_metrics_e2e_test).
 # On a machine running systemd its package enables and starts a server on :9090;
 # when this script installed it, stop and disable that server again.
