@@ -121,7 +121,7 @@ set_tests_properties(service.unit PROPERTIES LABELS "service" SKIP_REGULAR_EXPRE
 if(NOT FG_SANITIZE AND NOT FG_TSAN)
     add_test(NAME package.deb
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                     -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DFG_WERROR=${FG_WERROR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/package_check.cmake)
     set_tests_properties(package.deb PROPERTIES LABELS "package" TIMEOUT 600)
 endif()

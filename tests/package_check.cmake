@@ -3,8 +3,10 @@
 # maintainer scripts, its dependencies, and no lintian error or warning.
 set(out ${BUILD_DIR}/package-check)
 file(REMOVE_RECURSE ${out})
+# FG_WERROR as this tree has it: make's own default (OFF) would reconfigure the tree and
+# rebuild every object, which under load takes longer than the test may.
 execute_process(COMMAND make -C ${SOURCE_DIR} package BUILD_DIR=${BUILD_DIR} PACKAGE_DIR=${out}
-                        JOBS=2
+                        JOBS=2 FG_WERROR=${FG_WERROR}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "make package: exit ${rc}\n${log}")
