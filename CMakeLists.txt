@@ -10,10 +10,9 @@ option(FG_WERROR "Treat warnings as errors (CI)" OFF)
 option(FG_FUZZ_ONLY "Build only core and the libFuzzer targets (clang)" OFF)
 option(FG_SANITIZE "Build with ASan and UBSan" OFF)
 option(FG_TSAN "Build with ThreadSanitizer" OFF)
-# The sanitizer presets turn these off or on to make their builds cheaper
+# The sanitizer presets turn this off to make their builds cheaper
 # (docs/development.md, "What each stage costs").
 option(FG_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
-option(FG_TEST_PCH "Precompile gtest, nlohmann/json and Asio once for all test programs" OFF)
 if(FG_SANITIZE AND FG_TSAN)
     message(FATAL_ERROR "FG_SANITIZE (ASan+UBSan) and FG_TSAN cannot be combined: "
                         "use one build folder for each (CMakePresets.json: asan, tsan)")

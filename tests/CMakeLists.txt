@@ -64,34 +64,12 @@ endif()
 set(FG_TEST_PROPERTIES_SCRIPT "")
 add_custom_target(fg_concurrency_tests)
 
-# FG_TEST_PCH (the sanitizer presets): every test program is one file that spends most of
-# its compile in the same third-party headers, so they are precompiled once per layer, in
-# an anchor target with the same libraries (the same flags and definitions: gcc uses a
-# precompiled header only then), and each program of the layer reuses it (REUSE_FROM).
-# Not for the normal build, which has a shared ccache locally and should keep proving
-# that every test includes what it uses.
-set(FG_TEST_PCH_HEADERS <gtest/gtest.h> <gmock/gmock.h> <nlohmann/json.hpp>
-    <boost/asio/io_context.hpp> <boost/asio/steady_timer.hpp> <boost/asio/post.hpp>
-    <algorithm> <chrono> <filesystem> <fstream> <functional> <map> <mutex> <optional>
-    <regex> <set> <sstream> <string> <thread> <vector>)
-
 function(fg_add_tests layer libs)
-    if(FG_TEST_PCH)
-        file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fg_test_pch_${layer}.cpp
-             CONTENT "// The anchor of the ${layer} tests' precompiled header (tests/CMakeLists.txt).\n")
-        add_library(fg_test_pch_${layer} STATIC ${CMAKE_CURRENT_BINARY_DIR}/fg_test_pch_${layer}.cpp)
-        target_link_libraries(fg_test_pch_${layer} PRIVATE ${libs} fg_test_support
-                              GTest::gtest_main GTest::gmock)
-        target_precompile_headers(fg_test_pch_${layer} PRIVATE ${FG_TEST_PCH_HEADERS})
-    endif()
     file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
     foreach(file ${files})
         get_filename_component(name ${file} NAME_WE)
         add_executable(${name} ${file})
         target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
-        if(FG_TEST_PCH)
-            target_precompile_headers(${name} REUSE_FROM fg_test_pch_${layer})
-        endif()
         # Integration and e2e tests start the real programs: build them first.
         if(NOT layer STREQUAL "unit")
             add_dependencies(${name} firegimbal firegimbal-sim firegimbalctl scene_dump fg-jxl-encode)
