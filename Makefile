@@ -29,14 +29,13 @@ build: deps
 	cmake --build --preset normal -j $(JOBS)
 
 # Every test, as CI runs it (.ci/run): format check, the normal build and its whole
-# suite, the fuzzers. One stage after the other, stopping at the first that fails; each
-# one's wall time is printed after it and all of them at the end.
-# `make sanitize` (ASan+UBSan, whole suite) and `make tsan` (label concurrency) are not
-# stages yet: the ASan suite has never been run green to its end and both together add
-# an estimated 25-30 min to a CI run that must stay under 45 (docs/development.md).
-# SANITIZE_STAGES adds them: make test TEST_STAGES="$(TEST_STAGES) $(SANITIZE_STAGES)".
-TEST_STAGES = format-check test-normal fuzz
-SANITIZE_STAGES = sanitize tsan
+# suite, the whole suite again under ASan+UBSan (sanitize), the fuzzers. One stage after
+# the other, stopping at the first that fails; each one's wall time is printed after it
+# and all of them at the end. `make tsan` (label concurrency under TSan) is not a stage
+# yet: it has not been run green with the cheaper sanitizer flags, and by estimate it
+# takes the run further past 45 min (docs/development.md, What each stage costs).
+# make test TEST_STAGES="$(TEST_STAGES) tsan" adds it.
+TEST_STAGES = format-check test-normal sanitize fuzz
 
 test:
 	@times=""; for stage in $(TEST_STAGES); do \
