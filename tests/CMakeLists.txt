@@ -8,6 +8,11 @@ add_library(fg_test_support STATIC ${FG_SUPPORT_SOURCES})
 target_include_directories(fg_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_test_support PUBLIC fg_core Boost::headers PahoMqttCpp::paho-mqttpp3
                       GTest::gtest Threads::Threads)
+# The sanitizer presets compile the test programs (not the code they test) without
+# optimisation: most of a sanitizer build's compile time is optimising instrumented
+# gtest bodies, which run once (docs/development.md, What each stage costs).
+set(FG_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test programs (the sanitizer presets: -O0)")
+target_compile_options(fg_test_support PUBLIC ${FG_TEST_COMPILE_OPTIONS})
 target_compile_definitions(fg_test_support PUBLIC
     FG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     FG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -29,8 +34,12 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # display_test: the daemon's --display window is OpenCV highgui on Qt 5 (not built with
 # TSan), whose own threads (QDBusConnection) race in Qt's allocations as TSan sees them,
 # and the window misses the test's deadlines at TSan's speed.
+# clock_e2e_test: it starts the daemon under libfaketime (LD_PRELOAD libfaketimeMT), which
+# wraps pthread_cond_timedwait and the clocks in front of TSan's own interceptors, so TSan
+# sees Paho's condition-variable waits relock a mutex it never saw unlocked ("double
+# lock" inside libpaho-mqtt3as); the clock logic it tests is single-threaded core code.
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
-    camera_faults_e2e_test
+    camera_faults_e2e_test clock_e2e_test
     display_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
