@@ -34,10 +34,9 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # display_test: the daemon's --display window is OpenCV highgui on Qt 5 (not built with
 # TSan), whose own threads (QDBusConnection) race in Qt's allocations as TSan sees them,
 # and the window misses the test's deadlines at TSan's speed.
-# clock_e2e_test: it starts the daemon under libfaketime (LD_PRELOAD libfaketimeMT), which
-# wraps pthread_cond_timedwait and the clocks in front of TSan's own interceptors, so TSan
-# sees Paho's condition-variable waits relock a mutex it never saw unlocked ("double
-# lock" inside libpaho-mqtt3as); the clock logic it tests is single-threaded core code.
+# clock_e2e_test: it starts the daemon under libfaketime (LD_PRELOAD libfaketimeMT), whose
+# pthread_cond_timedwait wrapper apparently hides the wait's unlock from TSan: Paho's waits
+# are reported as a "double lock" inside libpaho-mqtt3as (docs/development.md).
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
     camera_faults_e2e_test clock_e2e_test
     display_test)
