@@ -33,16 +33,28 @@ std::optional<Frame> FrameQueue::pop_next() {
     auto it = start;
     for (std::size_t seen = 0; seen < queues_.size(); ++seen) {
         if (it == queues_.end()) it = queues_.begin();
-        if (!it->second.empty()) {
+        if (!it->second.empty() && !in_progress_.contains(it->first)) {
             Frame frame = std::move(it->second.front());
             it->second.pop_front();
             --total_;
             last_served_ = it->first;
+            in_progress_.insert(it->first);
             return frame;
         }
         ++it;
     }
-    return std::nullopt;  // unreachable while total_ is consistent
+    return std::nullopt;  // every camera with frames has one in progress
+}
+
+void FrameQueue::finished(const std::string& camera) {
+    in_progress_.erase(camera);
+}
+
+bool FrameQueue::has_ready() const {
+    for (const auto& [camera, q] : queues_) {
+        if (!q.empty() && !in_progress_.contains(camera)) return true;
+    }
+    return false;
 }
 
 std::size_t FrameQueue::clear() {

@@ -101,7 +101,7 @@ struct EncoderPool::Impl {
 
 std::optional<Frame> EncoderPool::Impl::next_frame() {
     std::unique_lock lock(mu);
-    cv.wait(lock, [this] { return closed || !queue.empty(); });
+    cv.wait(lock, [this] { return closed || queue.has_ready(); });
     if (closed) return std::nullopt;
     return queue.pop_next();
 }
@@ -115,6 +115,12 @@ void EncoderPool::Impl::run_worker(JxlFrameEncoder& encoder) {
             // Only a handler or an allocation can throw here; the worker must survive it.
             fail(frame->camera, std::string("encoder worker: ") + e.what());
         }
+        // After on_saved: the camera's next file is renamed (and announced) after this one.
+        {
+            std::lock_guard lock(mu);
+            queue.finished(frame->camera);
+        }
+        cv.notify_all();  // a worker may be waiting for this camera's next frame
     }
 }
 

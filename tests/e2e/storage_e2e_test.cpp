@@ -52,8 +52,13 @@ OnDisk on_disk(const fs::path& root) {
         for (const auto& f : fs::directory_iterator(cam.path())) {
             const std::string file = name + "/" + f.path().filename().string();
             if (f.path().extension() == ".jxl" && !f.path().filename().string().starts_with(".")) {
-                d.images[file] = f.file_size();
-                d.bytes += f.file_size();
+                // The daemon's retention may delete it between the listing and here: then
+                // it takes no space any more and is not counted.
+                std::error_code gone;
+                const std::uint64_t size = fs::file_size(f.path(), gone);
+                if (gone) continue;
+                d.images[file] = size;
+                d.bytes += size;
             } else {
                 d.others.push_back(file);
             }
