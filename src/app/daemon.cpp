@@ -36,8 +36,11 @@ void Daemon::start() {
     // A start on a full disk: the journal could not be compacted (io/outbox_store.hpp).
     if (const auto& why = broker_->journal().startup_error(); !why.empty())
         record_error("mqtt outbox: " + why);
+    std::vector<std::string> camera_names;
+    for (const auto& cam : cameras_)
+        camera_names.push_back(cam->name());
     announce_unannounced_files(*broker_, opt_.config.tower.name, opt_.config.storage.root,
-                               file_names(startup_scan_));
+                               file_names(startup_scan_), camera_names);
     startup_scan_.clear();
     start_live();  // after reconcile: it seeds the file names from the journal
     broker_->start();

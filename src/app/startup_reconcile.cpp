@@ -10,9 +10,10 @@ namespace fg {
 
 std::size_t announce_unannounced_files(
     BrokerSession& broker, const std::string& tower, const std::filesystem::path& root,
-    const std::map<std::string, std::vector<std::string>>& listing) {
+    const std::map<std::string, std::vector<std::string>>& listing,
+    const std::vector<std::string>& cameras) {
     OutboxStore& journal = broker.journal();
-    const ReconcilePlan plan = plan_recovered_events(journal.announced(), listing);
+    const ReconcilePlan plan = plan_recovered_events(journal.announced(), listing, cameras);
     for (const auto& [camera, unix_ms] : plan.baselines) {
         if (auto err = journal.note_announced(camera, unix_ms); !err.empty())
             spdlog::warn("reconcile: camera {}: baseline not journaled: {}", camera, err);

@@ -18,11 +18,13 @@ namespace fg {
 class BrokerSession;
 
 /// Publishes (through the outbox) a recovered CamEvent per unannounced file under root and
-/// records baselines for camera folders the journal does not know. Returns how many.
+/// records baselines for camera folders the journal does not know (and the baseline 0 for
+/// a configured camera without a folder yet). Returns how many it announced.
 /// `listing`: camera folder -> file names under root (io/saved_file_scan.hpp), listed once
-/// at start-up.
+/// at start-up; `cameras`: the configured cameras' names.
 std::size_t announce_unannounced_files(
     BrokerSession& broker, const std::string& tower, const std::filesystem::path& root,
-    const std::map<std::string, std::vector<std::string>>& listing);
+    const std::map<std::string, std::vector<std::string>>& listing,
+    const std::vector<std::string>& cameras);
 
 }  // namespace fg

@@ -17,10 +17,13 @@ std::optional<UnixMs> saved_file_timestamp(std::string_view name) {
     return ms;
 }
 
-ReconcilePlan plan_recovered_events(
-    const std::map<std::string, UnixMs>& announced,
-    const std::map<std::string, std::vector<std::string>>& listing) {
+ReconcilePlan plan_recovered_events(const std::map<std::string, UnixMs>& announced,
+                                    const std::map<std::string, std::vector<std::string>>& listing,
+                                    const std::vector<std::string>& cameras) {
     ReconcilePlan plan;
+    for (const auto& camera : cameras) {
+        if (!announced.count(camera) && !listing.count(camera)) plan.baselines[camera] = 0;
+    }
     for (const auto& [camera, names] : listing) {
         std::vector<UnannouncedFile> files;
         for (const auto& name : names) {

@@ -9,7 +9,10 @@
 // A camera folder without a watermark (a journal from before issue 9, or a
 // new outbox folder) gets none: announcing a whole archive again would flood
 // the stations. It gets a baseline instead (its newest file, 0 when empty), so
-// from then on its files are tracked.
+// from then on its files are tracked. A configured camera with neither a
+// watermark nor a folder (a new camera, a new root) gets the baseline 0 at
+// once: its first image is saved before its first CamEvent is journaled, and
+// a crash in between must not leave that image to be taken for an archive.
 //
 // Pure: the caller lists the folders (io/saved_file_scan.hpp) and publishes.
 
@@ -39,8 +42,10 @@ struct ReconcilePlan {
 /// nullopt for anything else (temp files, other files, out-of-range numbers).
 std::optional<UnixMs> saved_file_timestamp(std::string_view name);
 
-/// announced: camera -> watermark from the journal; listing: camera folder -> file names.
+/// announced: camera -> watermark from the journal; listing: camera folder -> file names;
+/// cameras: the configured cameras' names (each one's folder is `<root>/<name>`).
 ReconcilePlan plan_recovered_events(const std::map<std::string, UnixMs>& announced,
-                                    const std::map<std::string, std::vector<std::string>>& listing);
+                                    const std::map<std::string, std::vector<std::string>>& listing,
+                                    const std::vector<std::string>& cameras);
 
 }  // namespace fg

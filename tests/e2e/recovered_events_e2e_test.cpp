@@ -10,11 +10,16 @@
 // name), and restarts the daemon. A damaged journal (issue 9 items 1 and 2)
 // no longer stops the start: the records around the damage are delivered
 // and Status counts what was skipped.
+//
+// A new camera (no folder yet) is the other case: its first image is renamed
+// before any CamEvent of it is journaled. The test holds capture in the homing
+// wait (`--init`), SIGKILLs, plants that first image and restarts.
 
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -50,11 +55,22 @@ class RecoveredEvents : public ::testing::Test {
         write_file(dir_.path() / "firegimbal.ini", c.str());
     }
 
-    void start_daemon() {
-        daemon_ =
-            Process::spawn({bin_path("firegimbal"), "--sim", "-c",
-                            (dir_.path() / "firegimbal.ini").string(), "--log-level", "debug"},
-                           dir_.path() / "firegimbal.log");
+    void start_daemon(const std::vector<std::string>& extra = {}) {
+        std::vector<std::string> args{
+            bin_path("firegimbal"), "--sim", "-c", (dir_.path() / "firegimbal.ini").string(),
+            "--log-level",          "debug"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        daemon_ = Process::spawn(args, dir_.path() / "firegimbal.log");
+    }
+
+    // A real 32 x 16 grey JPEG XL at `rel` under the storage root (fg-jxl-encode).
+    void plant_image(const std::string& rel) {
+        write_file(dir_.path() / "plant.pgm", "P5\n32 16\n255\n" + std::string(32 * 16, 'x'));
+        fs::create_directories((storage() / rel).parent_path());
+        auto enc = Process::spawn({bin_path("fg-jxl-encode"), (dir_.path() / "plant.pgm").string(),
+                                   (storage() / rel).string()},
+                                  dir_.path() / "plant.log");
+        ASSERT_EQ(enc.wait_exit(30s).value_or(-1), 0) << read_file(dir_.path() / "plant.log");
     }
 
     std::optional<Json> wait_event(const std::function<bool(const Json&)>& pred,
@@ -114,6 +130,32 @@ TEST_F(RecoveredEvents, AnImageSavedButNeverJournaledBeforeASigkillIsAnnouncedAs
             EXPECT_EQ(announced_before.count(e.at("file")), 0u) << e << "\n" << log();
         }
     }
+    daemon_.signal(SIGTERM);
+    EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
+}
+
+TEST_F(RecoveredEvents, ANewCamerasFirstImageSavedButNeverJournaledIsAnnouncedAsRecovered) {
+    // Homing holds capture for its wait: this first life saves nothing, as a crash just
+    // before the new camera's first CamEvent reaches the journal leaves it.
+    std::ofstream(dir_.path() / "firegimbal.ini", std::ios::app) << "[homing]\nwait_s = 60\n";
+    start_daemon({"--init"});
+    ASSERT_TRUE(wait_until([&] { return log().find("homing: waiting") != std::string::npos; }, 30s))
+        << log();
+    daemon_.signal(SIGKILL);
+    ASSERT_TRUE(daemon_.wait_exit(10s));
+    ASSERT_FALSE(fs::exists(storage() / "RGB")) << "capture was not held";
+
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    const std::string planted =
+        "RGB/" +
+        std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count()) + ".jxl";
+    ASSERT_NO_FATAL_FAILURE(plant_image(planted));
+    start_daemon();
+    const auto recovered = wait_event([&](const Json& e) { return e.at("file") == planted; }, 30s);
+    ASSERT_TRUE(recovered) << "the new camera's first image was taken for an old archive\n"
+                           << log();
+    EXPECT_EQ(recovered->value("recovered", false), true) << *recovered;
+    EXPECT_EQ(recovered->at("width"), 32) << *recovered;
     daemon_.signal(SIGTERM);
     EXPECT_EQ(daemon_.wait_exit(20s), 0) << log();
 }
