@@ -18,6 +18,7 @@
 #include <map>
 #include <set>
 
+#include "core/outbox_journal_codec.hpp"
 #include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
@@ -51,6 +52,18 @@ class Delivery : public TowerTest {
     fs::path storage() const { return tower_.storage(); }
     fs::path journal() const { return storage() / ".outbox" / "outbox.journal"; }
     std::string log() const { return tower_.log(); }
+
+    // How many of `files` (oldest first) were queued in the outbox by now: up to the
+    // newest one the journal names (queued ones, and older ones queued and dropped).
+    std::size_t queued_up_to(const std::vector<std::string>& files) const {
+        const auto journaled = parse_outbox_journal(read_file(journal())).messages;
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            for (const auto& m : journaled)
+                if (m.payload.find("\"" + files[i] + "\"") != std::string::npos) n = i + 1;
+        }
+        return n;
+    }
 
     // Saved images, relative to the root ("RGB/<ms>.jxl"), oldest first.
     std::vector<std::string> saved() const {
@@ -100,11 +113,16 @@ class Delivery : public TowerTest {
             EXPECT_TRUE(announced(f, 30s)) << "no CamEvent for " << f << "\n" << log();
     }
 
-    // In order per camera, seq increasing, the id naming the file.
+    // In order per camera, seq increasing, the id naming the file. Delivery is at least
+    // once (docs/mqtt-api.md): a CamEvent the broker had when the link dropped, before its
+    // PUBACK reached the daemon, is sent again after the reconnect (1 2 1 2), and a station
+    // drops it by id; the order is that of the first arrivals.
     void expect_in_order() {
         std::map<std::string, long long> last_ts;
         std::uint64_t last_seq = 0;
+        std::set<std::string> seen;
         for (const auto& e : events()) {
+            if (!seen.insert(e.at("id").get<std::string>()).second) continue;
             const std::string cam = e.at("camera");
             EXPECT_GT(e.at("timestamp").get<long long>(), last_ts[cam]) << "out of order: " << e;
             last_ts[cam] = e.at("timestamp");
@@ -203,12 +221,19 @@ TEST_F(Delivery, PastTheOutboxBoundTheOldestAreDroppedAndCounted) {
     ASSERT_TRUE(wait_saved(3 * kBound)) << log();
     daemon().signal(SIGSTOP);
     const std::vector<std::string> offline = saved();
+    // Images renamed into place whose CamEvent was not queued yet when the daemon stopped
+    // (the worker's rename comes a moment before the control thread's push): they join the
+    // outbox after SIGCONT, possibly after the reconnect has sent the kBound queued ones.
+    const std::size_t queued = queued_up_to(offline);
+    ASSERT_GT(queued, kBound) << "the journal names too few of the images saved offline";
+    const std::size_t not_yet_queued = offline.size() - queued;
     broker_.start();
     connect_station();
     daemon().signal(SIGCONT);
 
     // Captures go on while it reconnects, so which of the newest survive
-    // varies; what must hold: some do, at most kBound, never the oldest.
+    // varies; what must hold: some do, at most kBound (plus those not queued
+    // yet at the stop), never the oldest.
     const std::set<std::string> offline_set(offline.begin(), offline.end());
     ASSERT_TRUE(wait_event(station_, [&](const Json& e) {
         return offline_set.count(e.at("file").get<std::string>()) > 0;
@@ -223,7 +248,8 @@ TEST_F(Delivery, PastTheOutboxBoundTheOldestAreDroppedAndCounted) {
     std::size_t delivered_offline = 0;
     for (const auto& f : offline)
         delivered_offline += got.count(f);
-    EXPECT_LE(delivered_offline, kBound);
+    EXPECT_LE(delivered_offline, kBound + not_yet_queued)
+        << not_yet_queued << " image(s) were not queued yet at the stop";
     EXPECT_EQ(got.count(offline.front()), 0u) << "the oldest should have been dropped";
     EXPECT_LE(status->at("outbox_depth").get<std::size_t>(), kBound);
     expect_in_order();
