@@ -190,7 +190,8 @@ TEST_F(DisplayE2E, WindowShowsTheFramesOnXvfb) {
     auto& daemon = start_daemon();
     ASSERT_TRUE(wait_events(2)) << log();
 
-    // Three 320x240 cameras, stored rotated: 240x320 tiles in a 2x2 grid.
+    // Three 320x240 cameras, stored rotated: 240x320 tiles in a 2x2 grid. The window can be
+    // shown before the last camera's first frame has grown it to the grid: wait for both.
     std::optional<Region> region;
     std::optional<Screenshot> shot;
     RegionStats in_window;
@@ -202,7 +203,8 @@ TEST_F(DisplayE2E, WindowShowsTheFramesOnXvfb) {
                                  dir_.path() / "screen.xwd");
             if (!xwd || !(shot = parse_xwd(*xwd))) return false;
             in_window = stats(*shot, *region);
-            return in_window.lit_fraction > 0.5 && in_window.colours > 100;
+            return in_window.lit_fraction > 0.5 && in_window.colours > 100 &&
+                   region->width >= 2 * 240 && region->height >= 2 * 320;
         },
         20s);
     ASSERT_TRUE(region) << "no window named firegimbal\n" << log();
