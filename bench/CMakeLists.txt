@@ -11,3 +11,7 @@ foreach(file ${files})
     set_tests_properties(bench.smoke.${name} PROPERTIES LABELS bench TIMEOUT 300
                          ENVIRONMENT FG_BENCH_SMOKE=1)
 endforeach()
+
+# jxl_settings_bench compares JPEG XL with baseline JPEG: libjpeg-turbo (libjpeg62-turbo-dev).
+find_package(JPEG REQUIRED)
+target_link_libraries(jxl_settings_bench PRIVATE JPEG::JPEG)
