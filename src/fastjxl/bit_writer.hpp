@@ -2,7 +2,7 @@
 // LSB-first bit writer for JPEG XL codestreams (ISO/IEC 18181-1 reads bits LSB first).
 //
 // The hot path (put) does no bounds check: callers reserve() room for the worst case of
-// a row before writing it, which keeps the per-pixel cost to a shift, an or and a store.
+// a row before writing it, which keeps the per-pixel cost to shifts, an or and a store.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,25 +11,47 @@
 
 namespace fg::fastjxl {
 
+/// A writer's position and pending bits as plain values, for hot loops: kept in locals they
+/// stay in registers, whereas a BitWriter's members are reloaded and stored on every put
+/// (its byte stores may alias them). BitWriter::cursor() hands one out, commit() takes it back.
+struct BitCursor {
+    std::uint8_t* out = nullptr;
+    std::uint64_t acc = 0;
+    unsigned nacc = 0;  ///< pending bits in acc, fewer than 8 between puts
+
+    /// Appends the low `nbits` (<= 56) bits of `bits`; bits above nbits must be zero.
+    /// Branchless: always stores 8 bytes and keeps at most 7 bits pending.
+    void put(unsigned nbits, std::uint64_t bits) {
+        acc |= bits << nacc;
+        nacc += nbits;
+        std::memcpy(out, &acc, 8);  // little-endian host (x86, arm64)
+        out += nacc >> 3;
+        acc >>= nacc & ~7U;
+        nacc &= 7U;
+    }
+};
+
 class BitWriter {
   public:
-    /// Makes room for `more_bytes` further bytes (plus slack for the 4-byte stores).
+    /// Makes room for `more_bytes` further bytes (plus slack for the 8-byte stores).
     void reserve(std::size_t more_bytes) {
         const std::size_t need = size_ + more_bytes + 16;
         if (need > capacity_) grow(need);
     }
 
-    /// Appends the low `nbits` (<= 32) bits of `bits`; bits above nbits must be zero.
+    /// Appends the low `nbits` (<= 56) bits of `bits`; bits above nbits must be zero.
     void put(unsigned nbits, std::uint64_t bits) {
-        acc_ |= bits << nacc_;
-        nacc_ += nbits;
-        if (nacc_ >= 32) {
-            const auto low = static_cast<std::uint32_t>(acc_);
-            std::memcpy(data_.get() + size_, &low, 4);  // little-endian host (x86, arm64)
-            size_ += 4;
-            acc_ >>= 32;
-            nacc_ -= 32;
-        }
+        BitCursor c = cursor();
+        c.put(nbits, bits);
+        commit(c);
+    }
+
+    /// The current position for a hot loop (after reserve()); no other call until commit().
+    BitCursor cursor() { return {data_.get() + size_, acc_, nacc_}; }
+    void commit(const BitCursor& c) {
+        size_ = static_cast<std::size_t>(c.out - data_.get());
+        acc_ = c.acc;
+        nacc_ = c.nacc;
     }
 
     /// put() with its own bounds check, for headers and other cold paths.
@@ -40,8 +62,7 @@ class BitWriter {
 
     /// Pads with zero bits to the next byte boundary (sections and the TOC are byte-aligned).
     void pad_to_byte() {
-        if (nacc_ % 8 != 0) put(8 - nacc_ % 8, 0);
-        flush_whole_bytes();
+        if (nacc_ != 0) put(8 - nacc_, 0);  // put() leaves fewer than 8 bits pending
     }
 
     /// Appends raw bytes; the writer must be byte-aligned (after pad_to_byte()).
@@ -58,13 +79,6 @@ class BitWriter {
     }
 
   private:
-    void flush_whole_bytes() {
-        while (nacc_ >= 8) {
-            data_[size_++] = static_cast<std::uint8_t>(acc_);
-            acc_ >>= 8;
-            nacc_ -= 8;
-        }
-    }
     void grow(std::size_t need);
 
     std::unique_ptr<std::uint8_t[]> data_;

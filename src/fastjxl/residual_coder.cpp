@@ -74,24 +74,56 @@ struct CountSink {
     }
 };
 
+// Writes through a BitCursor held by value (BitWriter::cursor()): the sink lives in
+// write_residuals' frame, so its state stays in registers across the row.
 struct WriteSink {
-    const ContextTables& tables;
-    BitWriter& out;
+    const std::uint32_t* literal_codes;
+    const std::uint32_t* length_codes;
+    std::uint32_t distance;
+    BitCursor bits;
+
+    // Code and extra bits of samples i and i+1 (at most 2 x 24 bits), as one piece.
+    std::uint64_t pair(const std::uint16_t* v, std::size_t i, unsigned& nbits) const {
+        const std::uint32_t a = literal_codes[v[i]];
+        const std::uint32_t b = literal_codes[v[i + 1]];
+        const unsigned na = a & 31U;
+        nbits = na + (b & 31U);
+        return (std::uint64_t{a} >> 5) | ((std::uint64_t{b} >> 5) << na);
+    }
     void literals(const std::uint16_t* v, std::size_t n) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::uint32_t e = tables.literals[v[i]];
-            out.put(e & 31U, e >> 5);
+        // Four samples per put when they fit in 56 bits (nearly always): the puts form one
+        // dependency chain through the pending-bit count, so fewer puts is the speed.
+        std::size_t i = 0;
+        for (; i + 3 < n; i += 4) {
+            unsigned n1 = 0, n2 = 0;
+            const std::uint64_t p1 = pair(v, i, n1);
+            const std::uint64_t p2 = pair(v, i + 2, n2);
+            if (n1 + n2 <= 56) {
+                bits.put(n1 + n2, p1 | (p2 << n1));
+            } else {
+                bits.put(n1, p1);
+                bits.put(n2, p2);
+            }
+        }
+        for (; i + 1 < n; i += 2) {
+            unsigned n1 = 0;
+            const std::uint64_t p1 = pair(v, i, n1);
+            bits.put(n1, p1);
+        }
+        if (i < n) {
+            const std::uint32_t e = literal_codes[v[i]];
+            bits.put(e & 31U, e >> 5);
         }
     }
     void run(std::uint32_t length_value) {
-        const std::uint32_t zero = tables.literals[0];
+        const std::uint32_t zero = literal_codes[0];
         for (std::size_t i = 0; i < kRunLiterals; ++i)
-            out.put(zero & 31U, zero >> 5);
+            bits.put(zero & 31U, zero >> 5);
         const LengthToken t = length_token(length_value);
-        const std::uint32_t e = tables.lengths[t.token];
-        out.put(e & 31U, e >> 5);
-        out.put(t.nbits, t.bits);
-        out.put(tables.distance & 31U, tables.distance >> 5);
+        const std::uint32_t e = length_codes[t.token];
+        bits.put(e & 31U, e >> 5);
+        bits.put(t.nbits, t.bits);
+        bits.put(distance & 31U, distance >> 5);
     }
 };
 
@@ -194,15 +226,17 @@ template <typename T>
 void write_residuals(const Plane<T>& plane, const Rect& rect, const ContextTables& tables,
                      BitWriter& out) {
     alignas(32) std::array<std::uint16_t, 256 + kChunk> res{};
-    WriteSink sink{tables, out};
+    WriteSink sink{tables.literals, tables.lengths, tables.distance, {}};
     RunCoder<WriteSink> runs(sink);
     for (std::size_t y = 0; y < rect.height; ++y) {
         const T* cur = plane.row(rect.y0 + y) + rect.x0;
         const T* prev = y == 0 ? nullptr : plane.row(rect.y0 + y - 1) + rect.x0;
         predict_row(cur, prev, rect.width, res.data());
         out.reserve(rect.width * 3 + 16);  // at most 15 code + 9 extra bits per sample
+        sink.bits = out.cursor();
         runs.row(res.data(), rect.width);
         runs.finish();
+        out.commit(sink.bits);
     }
 }
 
