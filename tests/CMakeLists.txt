@@ -100,6 +100,8 @@ fg_add_tests(e2e "fg_core")
 # driver cannot rot (`make soak` runs the long one; docs/reliability.md, Soak).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tools/soak ${PROJECT_BINARY_DIR}/tools/soak)
 target_link_libraries(soak_logic_test PRIVATE fg_soak_logic)
+target_link_libraries(soak_fault_kinds_test PRIVATE fg_soak_logic)
+target_link_libraries(soak_storage_test PRIVATE fg_soak_storage)
 add_test(NAME e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent
          COMMAND fg-soak --duration 20s --seed 11 --gap 3-4 --hold 1-2
                  --faults camera_off,daemon_kill,broker_kill --out ${PROJECT_BINARY_DIR}/soak-smoke)

@@ -110,6 +110,7 @@ void BrokerGate::run() {
         // Last: the links above are exactly the ones fds[] was built for.
         if (fds[0].revents & POLLIN) {
             const int d = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+            if (d >= 0) ++accepted_;
             const int b = d < 0 ? -1 : connect_to(broker_port_);
             if (b >= 0) {
                 links.push_back({d, b});

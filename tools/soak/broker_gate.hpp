@@ -10,6 +10,7 @@
 // Threads: one forwarding thread of its own; hold()/release() from any thread.
 
 #include <atomic>
+#include <cstdint>
 #include <thread>
 
 namespace fg::soak {
@@ -25,6 +26,8 @@ class BrokerGate {
     int port() const { return port_; }
     void hold() { held_ = true; }
     void release() { held_ = false; }
+    /// Connections the daemon opened through the gate so far (each login attempt).
+    std::uint64_t accepted() const { return accepted_; }
 
   private:
     void run();  // Threads: the forwarding thread
@@ -33,6 +36,7 @@ class BrokerGate {
     int port_ = 0;
     std::atomic<bool> held_{false};
     std::atomic<bool> stop_{false};
+    std::atomic<std::uint64_t> accepted_{0};
     std::thread thread_;
 };
 

@@ -8,7 +8,7 @@ namespace fg::soak {
 
 namespace {
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kNames{{
+constexpr std::array<std::pair<FaultKind, std::string_view>, 13> kNames{{
     {FaultKind::SerialSilence, "serial_silence"},
     {FaultKind::SerialGarble, "serial_garble"},
     {FaultKind::SerialStall, "serial_stall"},
@@ -19,6 +19,9 @@ constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kNames{{
     {FaultKind::DiskFull, "disk_full"},
     {FaultKind::DaemonKill, "daemon_kill"},
     {FaultKind::DaemonTerm, "daemon_term"},
+    {FaultKind::CredentialsRevoked, "credentials_revoked"},
+    {FaultKind::StorageReadOnly, "storage_readonly"},
+    {FaultKind::RootDeleted, "root_deleted"},
 }};
 
 std::string allowed_names() {

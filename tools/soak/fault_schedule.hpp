@@ -19,16 +19,19 @@
 namespace fg::soak {
 
 enum class FaultKind {
-    SerialSilence,  ///< `[sim] control_fifo`: `silence on` ... `silence off`
-    SerialGarble,   ///< `garble on` ... `garble off`
-    SerialStall,    ///< `stall on` ... `stall off`
-    CameraOff,      ///< `camera NAME off` ... `camera NAME on`, the cameras in turn
-    BrokerKill,     ///< SIGKILL, restarted without persistence after `hold`
-    BrokerStop,     ///< SIGTERM, restarted without persistence after `hold`
-    BrokerFreeze,   ///< SIGSTOP for 1.5 x keepalive + `hold`, then SIGCONT
-    DiskFull,       ///< the image root's tmpfs filled for `hold`, then freed
-    DaemonKill,     ///< SIGKILL of firegimbal, restarted after `hold`
-    DaemonTerm,     ///< SIGTERM (must exit 0), restarted after `hold`
+    SerialSilence,       ///< `[sim] control_fifo`: `silence on` ... `silence off`
+    SerialGarble,        ///< `garble on` ... `garble off`
+    SerialStall,         ///< `stall on` ... `stall off`
+    CameraOff,           ///< `camera NAME off` ... `camera NAME on`, the cameras in turn
+    BrokerKill,          ///< SIGKILL, restarted without persistence after `hold`
+    BrokerStop,          ///< SIGTERM, restarted without persistence after `hold`
+    BrokerFreeze,        ///< SIGSTOP for 1.5 x keepalive + `hold`, then SIGCONT
+    DiskFull,            ///< the image root's tmpfs filled for `hold`, then freed
+    DaemonKill,          ///< SIGKILL of firegimbal, restarted after `hold`
+    DaemonTerm,          ///< SIGTERM (must exit 0), restarted after `hold`
+    CredentialsRevoked,  ///< the tower's broker password changed + SIGHUP; restored after
+    StorageReadOnly,     ///< a read-only view mounted over the image root; unmounted after
+    RootDeleted,         ///< the image root deleted (at once; the daemon recreates it)
 };
 
 /// Every kind, in the enum's order.

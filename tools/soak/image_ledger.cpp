@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -25,12 +26,12 @@ bool is_image_name(const std::string& name) {
     return std::all_of(name.begin(), name.end() - 4, [](char c) { return c >= '0' && c <= '9'; });
 }
 
-ImageLedger::ImageLedger(fs::path root, std::string tower)
-    : root_(std::move(root)), tower_(std::move(tower)) {}
+ImageLedger::ImageLedger(fs::path mount, fs::path root, std::string tower)
+    : mount_(std::move(mount)), root_(std::move(root)), tower_(std::move(tower)) {}
 
-void ImageLedger::scan() {
+void ImageLedger::scan_tree(const fs::path& root, std::set<std::string>* also) {
     std::error_code ec;
-    for (const auto& cam : fs::directory_iterator(root_, ec)) {
+    for (const auto& cam : fs::directory_iterator(root, ec)) {
         const std::string camera = cam.path().filename().string();
         if (!cam.is_directory() || camera.starts_with(".")) continue;
         std::error_code ec2;
@@ -39,9 +40,31 @@ void ImageLedger::scan() {
             if (!is_image_name(name)) continue;
             const std::string id = tower_ + "/" + camera + "/" + name;
             ids_.insert(id);
-            on_disk_.insert(id);
+            if (also) also->insert(id);
         }
     }
+}
+
+void ImageLedger::scan() {
+    scan_tree(root_, &on_disk_);
+}
+
+std::size_t ImageLedger::delete_root() {
+    const fs::path aside = mount_ / ("root-deleted-" + std::to_string(++root_deletions_));
+    // One rename: from here on nothing the daemon saves can land in the deleted tree.
+    if (::rename(root_.c_str(), aside.c_str()) != 0)
+        throw std::runtime_error("root_deleted: cannot rename " + root_.string() + " to " +
+                                 aside.string() + ": " + std::strerror(errno));
+    std::set<std::string> held;
+    scan_tree(aside, &held);
+    with_root_.insert(held.begin(), held.end());
+    on_disk_.clear();
+    std::error_code ec;
+    fs::remove_all(aside, ec);
+    if (ec)
+        throw std::runtime_error("root_deleted: cannot delete " + aside.string() + ": " +
+                                 ec.message());
+    return held.size();
 }
 
 std::size_t ImageLedger::prune(const std::set<std::string>& announced) {
@@ -56,7 +79,12 @@ std::size_t ImageLedger::prune(const std::set<std::string>& announced) {
         }
         const std::string rel = it->substr(tower_.size() + 1);
         std::error_code ec;
-        fs::remove(root_ / rel, ec);
+        // A read-only root refuses (storage_readonly): it is tried again at the next scan.
+        if (!fs::remove(root_ / rel, ec) && ec) {
+            ++it;
+            continue;
+        }
+        pruned_.insert(*it);
         ++n;
         it = on_disk_.erase(it);
     }
@@ -64,7 +92,7 @@ std::size_t ImageLedger::prune(const std::set<std::string>& announced) {
 }
 
 std::uint64_t ImageLedger::fill() {
-    const fs::path path = root_ / kBallast;
+    const fs::path path = mount_ / kBallast;
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
     if (fd < 0)
         throw std::runtime_error("disk fault: cannot create " + path.string() + ": " +
@@ -88,7 +116,7 @@ std::uint64_t ImageLedger::fill() {
 
 void ImageLedger::free() {
     std::error_code ec;
-    fs::remove(root_ / kBallast, ec);
+    fs::remove(mount_ / kBallast, ec);
 }
 
 }  // namespace fg::soak

@@ -95,7 +95,8 @@ std::string soak_usage() {
            "report.md and report.json to --out. Exit 0: passed, 1: failed, 2: bad usage or\n"
            "setup. Needs root (a private mount namespace for the tmpfs). Faults: "
            "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
-           "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term.\n"
+           "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term,\n"
+           "credentials_revoked, storage_readonly, root_deleted.\n"
            "docs/reliability.md, Soak.\n";
 }
 

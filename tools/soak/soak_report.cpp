@@ -112,6 +112,10 @@ std::string to_markdown(const SoakReport& r) {
     row("CamEvents delivered (distinct ids)",
         std::to_string(c.events_unique) + " (" + std::to_string(c.events_received) + " received)");
     row("counted drops", std::to_string(c.counted_drops));
+    row("images the soak deleted (still owed their CamEvent)",
+        std::to_string(c.deleted_pruned) + " as fetched by the station, " +
+            std::to_string(c.deleted_with_root) + " with the root (" +
+            std::to_string(c.deleted_with_root_announced) + " of these announced)");
     row("reconciliation", c.verdict);
     row("faults injected", std::to_string(r.faults.size()));
     row("largest control-loop latency",
@@ -163,6 +167,9 @@ Json to_json(const SoakReport& r) {
             {"events_received", c.events_received},
             {"events_unique", c.events_unique},
             {"counted_drops", c.counted_drops},
+            {"deleted_pruned", c.deleted_pruned},
+            {"deleted_with_root", c.deleted_with_root},
+            {"deleted_with_root_announced", c.deleted_with_root_announced},
             {"files_without_event", c.files_without_event},
             {"events_without_file", c.events_without_file},
             {"reconciliation", c.verdict},

@@ -1,20 +1,11 @@
 #include "tools/soak/soak_run.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <csignal>
 #include <iostream>
 #include <thread>
 
-#include "tests/support/mosquitto.hpp"
-#include "tests/support/private_tmpfs.hpp"
-#include "tests/support/process.hpp"
-#include "tests/support/tower_config.hpp"
-#include "tools/soak/broker_gate.hpp"
-#include "tools/soak/image_ledger.hpp"
-#include "tools/soak/soak_subscriber.hpp"
-#include "tools/soak/soak_tower.hpp"
+#include "tools/soak/fault_evidence.hpp"
+#include "tools/soak/soak_parts.hpp"
 
 namespace fg::soak {
 
@@ -24,17 +15,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kTower = "T01";
-constexpr int kKeepaliveS = 5;  // the smallest [mqtt] keepalive_s: a freeze is seen soonest
-// A frozen link is noticed after about 2.6 x keepalive (docs/configuration.md).
-constexpr milliseconds kFreezeBase{kKeepaliveS * 2600};
 const FlatRule kRssRule{15.0, 15, 4.0, 3.0};  // MiB
 const FlatRule kFdRule{15.0, 15, 3.0, 3.0};
+
+}  // namespace
 
 std::vector<std::string> camera_names(int n) {
     static const std::vector<std::string> names{"RGB",  "NIR",  "ACR",  "CAM4",
                                                 "CAM5", "CAM6", "CAM7", "CAM8"};
     return {names.begin(), names.begin() + n};
+}
+
+std::filesystem::path write_passwords(const std::filesystem::path& dir) {
+    const auto file = dir / "passwd";
+    fg::test::Mosquitto::add_password(file, kTower, kTowerPassword);
+    fg::test::Mosquitto::add_password(file, kStationUser, kStationPassword);
+    return file;
 }
 
 UnixMs wall_ms() {
@@ -46,34 +42,6 @@ UnixMs wall_ms() {
 void say(const std::string& line) {
     std::cout << "fg-soak: " << line << std::endl;
 }
-
-}  // namespace
-
-struct SoakRun::Parts {
-    fg::test::TempDir dir{"fg-soak"};
-    fg::test::Tmpfs disk;
-    fg::test::Mosquitto broker;
-    BrokerGate gate;
-    SoakSubscriber subscriber;
-    SoakTower tower;
-    ImageLedger ledger;
-
-    Parts(const SoakOptions& o, std::chrono::steady_clock::time_point epoch)
-        : disk(dir.path() / "images", o.tmpfs_mib << 20),
-          gate((broker.start(), broker.port())),
-          subscriber(broker.uri(), kTower, epoch),
-          tower(dir.path(), ini(o)),
-          ledger(disk.path(), kTower) {}
-
-    std::string ini(const SoakOptions& o) const {
-        auto c = fg::test::TowerConfig::simulated(disk.path(),
-                                                  "tcp://127.0.0.1:" + std::to_string(gate.port()));
-        c.cameras(camera_names(o.cameras), 160, 120);
-        c.set("mqtt", "keepalive_s", static_cast<long long>(kKeepaliveS));
-        c.set("sim", "control_fifo", (dir.path() / "control").string());
-        return c.ini();
-    }
-};
 
 SoakRun::SoakRun(SoakOptions options, std::uint64_t seed) : opt_(std::move(options)), seed_(seed) {}
 SoakRun::~SoakRun() = default;
@@ -101,6 +69,8 @@ void SoakRun::handle_status(const nlohmann::json& s, double t_s) {
         loop_lag_max_ms_ = std::max(loop_lag_max_ms_.value_or(0.0), lag);
     }
     healthy_ = status_is_healthy(s);
+    last_status_ = s;
+    if (awaited_ && awaited_(s)) awaited_seen_ = true;
     if (watch_) watch_->on_status(t_s, healthy_);
     drained_ = s.value("mode", std::string()) == "pause" && s.value("encoder_backlog", 1) == 0 &&
                s.value("outbox_depth", 1) == 0;
@@ -162,102 +132,6 @@ bool SoakRun::wait_until(const std::function<bool()>& done, milliseconds timeout
     }
 }
 
-void SoakRun::fifo(const std::string& line) {
-    const fs::path path = parts_->dir.path() / "control";
-    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
-    const std::string text = line + "\n";
-    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
-        fail("cannot write '" + line + "' to the simulator's control FIFO " + path.string());
-    if (fd >= 0) ::close(fd);
-}
-
-void SoakRun::serial_fault(const std::string& what, milliseconds hold) {
-    fifo(what + " on");
-    wait(hold);
-    fifo(what + " off");
-}
-
-void SoakRun::broker_fault(FaultKind kind, milliseconds hold) {
-    auto& broker = parts_->broker;
-    parts_->gate.hold();
-    if (kind == FaultKind::BrokerFreeze) {
-        broker.pause();
-        wait(kFreezeBase + hold);
-        broker.resume();
-    } else {
-        broker_down_ = true;
-        kind == FaultKind::BrokerKill ? broker.kill() : broker.stop();
-        wait(hold);
-        broker.start();
-        broker_down_ = false;
-    }
-    if (!parts_->subscriber.connected()) {
-        try {
-            parts_->subscriber.connect();
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
-    }
-    parts_->gate.release();
-}
-
-void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
-    daemon_expected_ = false;
-    const bool term = kind == FaultKind::DaemonTerm;
-    const auto code = parts_->tower.stop(term ? SIGTERM : SIGKILL, term ? 30s : 10s, now_s(),
-                                         std::string(fault_name(kind)));
-    if (term && code != 0)
-        fail("SIGTERM: the daemon " +
-             (code ? "exited " + std::to_string(*code) : std::string("did not exit in 30 s")) +
-             ", expected exit 0; log " + parts_->tower.log_path().string());
-    wait(hold);
-    parts_->tower.start(now_s());
-    daemon_expected_ = true;
-}
-
-RecoveryWatch SoakRun::inject(const PlannedFault& f) {
-    FaultRecord r;
-    r.kind = f.kind;
-    r.injected_s = now_s();
-    say("fault " + std::to_string(faults_.size() + 1) + ": " + std::string(fault_name(f.kind)) +
-        " at " + std::to_string(static_cast<int>(r.injected_s)) + " s for " +
-        std::to_string(f.hold.count()) + " ms");
-    switch (f.kind) {
-        case FaultKind::SerialSilence:
-            serial_fault("silence", f.hold);
-            break;
-        case FaultKind::SerialGarble:
-            serial_fault("garble", f.hold);
-            break;
-        case FaultKind::SerialStall:
-            serial_fault("stall", f.hold);
-            break;
-        case FaultKind::CameraOff: {
-            const auto cams = camera_names(opt_.cameras);
-            const std::string camera = cams[faults_.size() % cams.size()];
-            fifo("camera " + camera + " off");
-            wait(f.hold);
-            fifo("camera " + camera + " on");
-            break;
-        }
-        case FaultKind::BrokerKill:
-        case FaultKind::BrokerStop:
-        case FaultKind::BrokerFreeze:
-            broker_fault(f.kind, f.hold);
-            break;
-        case FaultKind::DiskFull:
-            parts_->ledger.fill();
-            wait(f.hold);
-            parts_->ledger.free();
-            break;
-        case FaultKind::DaemonKill:
-        case FaultKind::DaemonTerm:
-            daemon_fault(f.kind, f.hold);
-            break;
-    }
-    return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now
-}
-
 void SoakRun::drain_and_stop() {
     const std::string pause =
         "{\"cmd\":\"pause\",\"id\":\"fg-soak-end\",\"ts\":" + std::to_string(wall_ms()) + "}";
@@ -304,6 +178,7 @@ SoakReport SoakRun::run() {
             fail("fault " + std::to_string(faults_.size()) + " (" +
                  std::string(fault_name(done.kind)) + "): no recovery within " +
                  std::to_string(opt_.recovery_timeout.count()) + " s of its clear");
+        check_aftermath(done);
     }
     wait(milliseconds(std::max<long long>(0, static_cast<long long>((end_s - now_s()) * 1000))));
     drain_and_stop();
@@ -319,7 +194,8 @@ SoakReport SoakRun::report() {
     r.recovery_rule =
         "Recovery: from the fault's clear (the serial line off, the camera on, the broker back and "
         "reachable, "
-        "the ballast deleted, the daemon started again) to the later of the first CamEvent of a "
+        "the ballast deleted, the daemon started again, the password restored, the read-only view "
+        "detached, the root deleted) to the later of the first CamEvent of a "
         "frame triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +
         std::to_string(opt_.recovery_timeout.count()) + " s fails the soak.";
@@ -342,7 +218,9 @@ SoakReport SoakRun::report() {
             r.failures.push_back("open descriptors rise in the lifetime from " +
                                  std::to_string(l.start_s) + " s");
     }
-    r.reconciliation = reconcile(event_ids_, parts_->ledger.ids(), drops);
+    const auto& ledger = parts_->ledger;
+    r.reconciliation =
+        reconcile(event_ids_, ledger.ids(), drops, {ledger.pruned(), ledger.deleted_with_root()});
     if (!r.reconciliation.ok) r.failures.push_back("reconciliation: " + r.reconciliation.verdict);
     if (const auto bad = parts_->subscriber.malformed(); bad > 0)
         r.failures.push_back(std::to_string(bad) + " CamEvent/Status payload(s) were not JSON");

@@ -45,6 +45,14 @@ class SoakRun {
     void serial_fault(const std::string& what, std::chrono::milliseconds hold);
     void broker_fault(FaultKind kind, std::chrono::milliseconds hold);
     void daemon_fault(FaultKind kind, std::chrono::milliseconds hold);
+    void credentials_fault(std::chrono::milliseconds hold);
+    void read_only_fault(std::chrono::milliseconds hold);
+    void root_deleted_fault();
+    /// After the recovery: what the fault must also have left behind (the refusal in
+    /// Status, the journal and lock back in the recreated root); fails when missing.
+    void check_aftermath(const FaultRecord& done);
+    /// From now on, each live Status is tested by `shows`; awaited_seen_ says if one did.
+    void await_status(std::function<bool(const nlohmann::json&)> shows);
     void fifo(const std::string& line);
     void drain_and_stop();
     SoakReport report();
@@ -60,6 +68,9 @@ class SoakRun {
     std::vector<FaultRecord> faults_;
     std::vector<std::string> failures_;
     std::optional<double> loop_lag_max_ms_;
+    nlohmann::json last_status_;  ///< the latest live Status (null before the first)
+    std::function<bool(const nlohmann::json&)> awaited_;
+    bool awaited_seen_ = false;
     bool daemon_expected_ = false;
     bool broker_down_ = false;
     bool drained_ = false;  ///< a Status: paused, no frame queued, no CamEvent unacknowledged

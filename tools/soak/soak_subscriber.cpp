@@ -16,8 +16,13 @@ std::string topic_of(const std::string& tower, const std::string& leaf) {
 }  // namespace
 
 SoakSubscriber::SoakSubscriber(std::string uri, std::string tower,
-                               std::chrono::steady_clock::time_point epoch)
-    : uri_(std::move(uri)), tower_(std::move(tower)), epoch_(epoch) {}
+                               std::chrono::steady_clock::time_point epoch, std::string user,
+                               std::string password)
+    : uri_(std::move(uri)),
+      tower_(std::move(tower)),
+      user_(std::move(user)),
+      password_(std::move(password)),
+      epoch_(epoch) {}
 
 SoakSubscriber::~SoakSubscriber() {
     disconnect();
@@ -43,6 +48,8 @@ void SoakSubscriber::connect() {
     });
     mqtt::connect_options opts;
     opts.set_clean_session(true);
+    opts.set_user_name(user_);
+    opts.set_password(password_);
     // Longer than any broker freeze of the soak: the broker keeps this session through it.
     opts.set_keep_alive_interval(120);
     try {

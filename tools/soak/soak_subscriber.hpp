@@ -28,7 +28,9 @@ struct Observation {
 
 class SoakSubscriber {
   public:
-    SoakSubscriber(std::string uri, std::string tower, std::chrono::steady_clock::time_point epoch);
+    /// Logs in as `user` (its own login: the tower's may be revoked by a fault).
+    SoakSubscriber(std::string uri, std::string tower, std::chrono::steady_clock::time_point epoch,
+                   std::string user, std::string password);
     ~SoakSubscriber();
     SoakSubscriber(const SoakSubscriber&) = delete;
     SoakSubscriber& operator=(const SoakSubscriber&) = delete;
@@ -49,6 +51,7 @@ class SoakSubscriber {
 
     std::string uri_;
     std::string tower_;
+    std::string user_, password_;
     std::chrono::steady_clock::time_point epoch_;
     std::unique_ptr<mqtt::async_client> client_;
     mutable std::mutex mutex_;

@@ -1,0 +1,23 @@
+#pragma once
+// fg-soak: what the daemon must show in Status of the faults it can report, beyond
+// recovering (recovery.hpp). Pure: given a Status, says whether it shows it.
+//
+//   credentials_revoked  after the password is restored: connected again, more failed
+//                        connects than before the fault, and `broker.last_error` naming
+//                        the refusal ("not authorized": mosquitto 2's CONNACK)
+//   storage_readonly     while the view is read-only: `capture_held` "storage read-only"
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+
+namespace fg::soak {
+
+/// Status `broker.failed_connects`; 0 when absent (before the first Status).
+std::int64_t failed_connects(const nlohmann::json& status);
+/// The refused login shows: connected, failed_connects > `failed_before`, last_error
+/// names "not authorized".
+bool shows_refused_login(const nlohmann::json& status, std::int64_t failed_before);
+/// Capture is held because the storage is read-only.
+bool shows_read_only_hold(const nlohmann::json& status);
+
+}  // namespace fg::soak

@@ -1,0 +1,213 @@
+// fg-soak: injecting and clearing each fault of the schedule (SoakRun::inject and its
+// helpers; docs/reliability.md, Soak, the fault table). The driver's thread only: each
+// helper holds the fault by pumping the subscriber (SoakRun::wait), so CamEvents and
+// Status keep being counted while it lasts.
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <csignal>
+
+#include "tools/soak/fault_evidence.hpp"
+#include "tools/soak/soak_parts.hpp"
+
+namespace fg::soak {
+
+using namespace std::chrono_literals;
+using std::chrono::milliseconds;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A frozen link is noticed after about 2.6 x keepalive (docs/configuration.md).
+constexpr milliseconds kFreezeBase{kKeepaliveS * 2600};
+// How long the daemon may take to show a fault it must report (a Status a second).
+constexpr milliseconds kNoticeTimeout = 30s;
+
+}  // namespace
+
+void SoakRun::fifo(const std::string& line) {
+    const fs::path path = parts_->dir.path() / "control";
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    const std::string text = line + "\n";
+    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+        fail("cannot write '" + line + "' to the simulator's control FIFO " + path.string());
+    if (fd >= 0) ::close(fd);
+}
+
+void SoakRun::await_status(std::function<bool(const nlohmann::json&)> shows) {
+    awaited_ = std::move(shows);
+    awaited_seen_ = false;
+}
+
+void SoakRun::serial_fault(const std::string& what, milliseconds hold) {
+    fifo(what + " on");
+    wait(hold);
+    fifo(what + " off");
+}
+
+void SoakRun::broker_fault(FaultKind kind, milliseconds hold) {
+    auto& broker = parts_->broker;
+    parts_->gate.hold();
+    if (kind == FaultKind::BrokerFreeze) {
+        broker.pause();
+        wait(kFreezeBase + hold);
+        broker.resume();
+    } else {
+        broker_down_ = true;
+        kind == FaultKind::BrokerKill ? broker.kill() : broker.stop();
+        wait(hold);
+        broker.start();
+        broker_down_ = false;
+    }
+    if (!parts_->subscriber.connected()) {
+        try {
+            parts_->subscriber.connect();
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+    }
+    parts_->gate.release();
+}
+
+void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
+    daemon_expected_ = false;
+    const bool term = kind == FaultKind::DaemonTerm;
+    const auto code = parts_->tower.stop(term ? SIGTERM : SIGKILL, term ? 30s : 10s, now_s(),
+                                         std::string(fault_name(kind)));
+    if (term && code != 0)
+        fail("SIGTERM: the daemon " +
+             (code ? "exited " + std::to_string(*code) : std::string("did not exit in 30 s")) +
+             ", expected exit 0; log " + parts_->tower.log_path().string());
+    wait(hold);
+    parts_->tower.start(now_s());
+    daemon_expected_ = true;
+}
+
+// The operator changes the tower's password on the broker only; mosquitto 2 drops a
+// client whose login no longer holds when it re-reads the file (SIGHUP). The soak's
+// subscriber logs in as its own user and stays. Held until the tower has tried to log in
+// again at least once (a connection through the gate after the change), so the refusal
+// really happened; then restored, and the refusal must show in Status (check_aftermath).
+void SoakRun::credentials_fault(milliseconds hold) {
+    auto& p = *parts_;
+    const std::int64_t failed_before = failed_connects(last_status_);
+    const std::uint64_t connections = p.gate.accepted();
+    try {
+        fg::test::Mosquitto::add_password(p.passwords, kTower, kRevokedPassword);
+        p.broker.reload();
+        wait(hold);
+        if (!wait_until([&] { return p.gate.accepted() > connections; }, kNoticeTimeout))
+            fail(
+                "credentials_revoked: the tower did not log in again within 30 s of the change "
+                "(did mosquitto drop it?); broker log " +
+                p.broker.log_path().string());
+        await_status([failed_before](const nlohmann::json& s) {
+            return shows_refused_login(s, failed_before);
+        });
+        fg::test::Mosquitto::add_password(p.passwords, kTower, kTowerPassword);
+        p.broker.reload();
+    } catch (const std::exception& e) {
+        fail(std::string("credentials_revoked: ") + e.what());
+    }
+}
+
+// Held for `hold` and until a Status says capture is held for it (the first frame saved
+// after the change fails with EROFS), then released.
+void SoakRun::read_only_fault(milliseconds hold) {
+    try {
+        await_status(shows_read_only_hold);
+        parts_->read_only.engage();
+        wait(hold);
+        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+            fail("storage_readonly: no Status with capture_held \"storage read-only\" within " +
+                 std::to_string(kNoticeTimeout.count() / 1000) + " s; log " +
+                 parts_->tower.log_path().string());
+        awaited_ = nullptr;
+        parts_->read_only.release();
+    } catch (const std::exception& e) {
+        fail(e.what());
+    }
+}
+
+// At once: there is nothing to restore, the daemon recreates the root itself.
+void SoakRun::root_deleted_fault() {
+    try {
+        const std::size_t images = parts_->ledger.delete_root();
+        say("root_deleted: " + std::to_string(images) + " image(s) deleted with the root");
+    } catch (const std::exception& e) {
+        fail(e.what());
+    }
+}
+
+void SoakRun::check_aftermath(const FaultRecord& done) {
+    if (done.kind == FaultKind::CredentialsRevoked) {
+        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+            fail(
+                "credentials_revoked: no Status with broker.connected, more failed_connects "
+                "than before and last_error \"not authorized\" after the restore; log " +
+                parts_->tower.log_path().string());
+        awaited_ = nullptr;
+    } else if (done.kind == FaultKind::RootDeleted) {
+        // The daemon looks every 5 s (docs/reliability.md, disk faults).
+        const fs::path journal = parts_->root / ".outbox" / "outbox.journal";
+        const fs::path lock = parts_->root / ".firegimbal.lock";
+        if (!wait_until([&] { return fs::exists(journal) && fs::exists(lock); }, kNoticeTimeout))
+            fail("root_deleted: " + journal.string() + " or " + lock.string() +
+                 " not back within 30 s; log " + parts_->tower.log_path().string());
+    }
+}
+
+RecoveryWatch SoakRun::inject(const PlannedFault& f) {
+    FaultRecord r;
+    r.kind = f.kind;
+    r.injected_s = now_s();
+    say("fault " + std::to_string(faults_.size() + 1) + ": " + std::string(fault_name(f.kind)) +
+        " at " + std::to_string(static_cast<int>(r.injected_s)) + " s for " +
+        std::to_string(f.hold.count()) + " ms");
+    switch (f.kind) {
+        case FaultKind::SerialSilence:
+            serial_fault("silence", f.hold);
+            break;
+        case FaultKind::SerialGarble:
+            serial_fault("garble", f.hold);
+            break;
+        case FaultKind::SerialStall:
+            serial_fault("stall", f.hold);
+            break;
+        case FaultKind::CameraOff: {
+            const auto cams = camera_names(opt_.cameras);
+            const std::string camera = cams[faults_.size() % cams.size()];
+            fifo("camera " + camera + " off");
+            wait(f.hold);
+            fifo("camera " + camera + " on");
+            break;
+        }
+        case FaultKind::BrokerKill:
+        case FaultKind::BrokerStop:
+        case FaultKind::BrokerFreeze:
+            broker_fault(f.kind, f.hold);
+            break;
+        case FaultKind::DiskFull:
+            parts_->ledger.fill();
+            wait(f.hold);
+            parts_->ledger.free();
+            break;
+        case FaultKind::DaemonKill:
+        case FaultKind::DaemonTerm:
+            daemon_fault(f.kind, f.hold);
+            break;
+        case FaultKind::CredentialsRevoked:
+            credentials_fault(f.hold);
+            break;
+        case FaultKind::StorageReadOnly:
+            read_only_fault(f.hold);
+            break;
+        case FaultKind::RootDeleted:
+            root_deleted_fault();
+            break;
+    }
+    return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now
+}
+
+}  // namespace fg::soak
