@@ -56,9 +56,9 @@ TEST_F(SoakStorage, DeletingTheRootTakesItAllAndListsEveryImageItHeldSeenBeforeO
     put(root() / "NIR" / ".300.jxl.tmp", "partial");  // not an image
     put(root() / ".outbox" / "outbox.journal", "j");
 
-    EXPECT_EQ(ledger.delete_root(), 3u);
-    EXPECT_FALSE(fs::exists(root()));
     const std::set<std::string> all{"T01/NIR/300.jxl", "T01/RGB/100.jxl", "T01/RGB/200.jxl"};
+    EXPECT_EQ(ledger.delete_root(), all);
+    EXPECT_FALSE(fs::exists(root()));
     EXPECT_EQ(ledger.deleted_with_root(), all);
     EXPECT_EQ(ledger.ids(), all) << "an image deleted unseen would fail its CamEvent";
     EXPECT_TRUE(fs::is_empty(disk_.path())) << "the renamed-aside root is deleted too";

@@ -38,7 +38,7 @@ TEST(FaultSchedule, TheNewKindsAreNamedAsTheFaultsFlagAndTheReportSpellThem) {
 
 TEST(Reconcile, AnImageDeletedWithTheRootBeforeItsCamEventIsStillOwedIt) {
     const std::set<std::string> files{"T01/RGB/1.jxl", "T01/RGB/2.jxl"};
-    const SoakDeletions deleted{{}, {"T01/RGB/2.jxl"}};
+    const SoakDeletions deleted{{}, {"T01/RGB/2.jxl"}, {"T01/RGB/2.jxl"}};
     const auto lost = reconcile({"T01/RGB/1.jxl"}, files, 0, deleted);
     EXPECT_FALSE(lost.ok) << "a deletion must not excuse a lost CamEvent: " << lost.verdict;
     EXPECT_EQ(lost.files_without_event, std::vector<std::string>{"T01/RGB/2.jxl"});
@@ -48,20 +48,21 @@ TEST(Reconcile, AnImageDeletedWithTheRootBeforeItsCamEventIsStillOwedIt) {
 
 TEST(Reconcile, ACamEventOfAnImageTheSoakDeletedNamesASavedFileAndTheDeletionsAreCounted) {
     const std::set<std::string> files{"T01/RGB/1.jxl", "T01/RGB/2.jxl", "T01/NIR/3.jxl"};
-    const SoakDeletions deleted{{"T01/RGB/1.jxl"}, {"T01/RGB/2.jxl", "T01/NIR/3.jxl"}};
+    const SoakDeletions deleted{
+        {"T01/RGB/1.jxl"}, {"T01/RGB/2.jxl", "T01/NIR/3.jxl"}, {"T01/NIR/3.jxl"}};
     const auto r =
         reconcile({"T01/RGB/1.jxl", "T01/RGB/2.jxl", "T01/NIR/3.jxl"}, files, 0, deleted);
     EXPECT_TRUE(r.ok) << r.verdict;
     EXPECT_EQ(r.deleted_pruned, 1u);
     EXPECT_EQ(r.deleted_with_root, 2u);
-    EXPECT_EQ(r.deleted_with_root_announced, 2u);
+    EXPECT_EQ(r.deleted_unannounced, 1u);
     EXPECT_NE(r.verdict.find("2 with the root"), std::string::npos) << r.verdict;
 }
 
 TEST(Reconcile, AnImageTheSoakDeletedButNeverListedAsSavedFails) {
     // Its CamEvent would otherwise name "no saved file" or, worse, vanish from both sides.
-    const auto r =
-        reconcile({"T01/RGB/1.jxl"}, {"T01/RGB/1.jxl"}, 0, SoakDeletions{{}, {"T01/RGB/7.jxl"}});
+    const auto r = reconcile({"T01/RGB/1.jxl"}, {"T01/RGB/1.jxl"}, 0,
+                             SoakDeletions{{}, {"T01/RGB/7.jxl"}, {}});
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.verdict.find("T01/RGB/7.jxl"), std::string::npos) << r.verdict;
 }
@@ -99,14 +100,17 @@ TEST(SoakReportFormat, TheReportCountsTheImagesTheSoakDeleted) {
     SoakReport r;
     r.reconciliation =
         reconcile({"T01/RGB/1.jxl", "T01/RGB/2.jxl"}, {"T01/RGB/1.jxl", "T01/RGB/2.jxl"}, 0,
-                  SoakDeletions{{"T01/RGB/1.jxl"}, {"T01/RGB/2.jxl"}});
+                  SoakDeletions{{"T01/RGB/1.jxl"}, {"T01/RGB/2.jxl"}, {"T01/RGB/2.jxl"}});
     const std::string md = to_markdown(r);
-    EXPECT_NE(md.find("1 as fetched by the station, 1 with the root (1 of these announced)"),
-              std::string::npos)
+    EXPECT_NE(
+        md.find(
+            "1 as fetched by the station, 1 with the root (1 of these before their CamEvent came)"),
+        std::string::npos)
         << md;
     const auto j = to_json(r);
     EXPECT_EQ(j["deleted_pruned"], 1);
     EXPECT_EQ(j["deleted_with_root"], 1);
+    EXPECT_EQ(j["deleted_unannounced"], 1);
 }
 
 }  // namespace

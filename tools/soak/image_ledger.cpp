@@ -49,7 +49,7 @@ void ImageLedger::scan() {
     scan_tree(root_, &on_disk_);
 }
 
-std::size_t ImageLedger::delete_root() {
+std::set<std::string> ImageLedger::delete_root() {
     const fs::path aside = mount_ / ("root-deleted-" + std::to_string(++root_deletions_));
     // One rename: from here on nothing the daemon saves can land in the deleted tree.
     if (::rename(root_.c_str(), aside.c_str()) != 0)
@@ -64,7 +64,7 @@ std::size_t ImageLedger::delete_root() {
     if (ec)
         throw std::runtime_error("root_deleted: cannot delete " + aside.string() + ": " +
                                  ec.message());
-    return held.size();
+    return held;
 }
 
 std::size_t ImageLedger::prune(const std::set<std::string>& announced) {

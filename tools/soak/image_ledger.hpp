@@ -40,9 +40,9 @@ class ImageLedger {
     /// The images delete_root() deleted (announced or not).
     const std::set<std::string>& deleted_with_root() const { return with_root_; }
 
-    /// Deletes the whole root (renamed aside, listed, removed); returns how many images
-    /// it held. Throws std::runtime_error when the root cannot be renamed.
-    std::size_t delete_root();
+    /// Deletes the whole root (renamed aside, listed, removed); returns the images it
+    /// held. Throws std::runtime_error when the root cannot be renamed.
+    std::set<std::string> delete_root();
 
     /// Fills the root's filesystem to the last byte with a ballast file outside the
     /// root; returns the bytes written.

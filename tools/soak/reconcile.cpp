@@ -15,7 +15,7 @@ std::vector<std::string> minus(const std::set<std::string>& a, const std::set<st
 
 // The first deleted id the ledger never listed as saved, or empty.
 std::string unlisted_deletion(const SoakDeletions& d, const std::set<std::string>& files) {
-    for (const auto* set : {&d.pruned, &d.with_root})
+    for (const auto* set : {&d.pruned, &d.with_root, &d.unannounced_when_deleted})
         if (const auto stray = minus(*set, files); !stray.empty()) return stray.front();
     return {};
 }
@@ -33,7 +33,7 @@ Reconciliation reconcile(const std::vector<std::string>& event_ids,
     r.counted_drops = counted_drops;
     r.deleted_pruned = deleted.pruned.size();
     r.deleted_with_root = deleted.with_root.size();
-    r.deleted_with_root_announced = r.deleted_with_root - minus(deleted.with_root, unique).size();
+    r.deleted_unannounced = deleted.unannounced_when_deleted.size();
     r.files_without_event = minus(file_ids, unique);
     r.events_without_file = minus(unique, file_ids);
     std::string counts = std::to_string(r.events_unique) + " CamEvents, " +

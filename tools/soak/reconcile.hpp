@@ -25,6 +25,9 @@ namespace fg::soak {
 struct SoakDeletions {
     std::set<std::string> pruned;     ///< announced, deleted as fetched by the station
     std::set<std::string> with_root;  ///< deleted with the root (root_deleted)
+    /// Of with_root: those whose CamEvent had not arrived yet when deleted (the case that
+    /// proves the outbox still delivers what it owes for a file that is gone).
+    std::set<std::string> unannounced_when_deleted;
 };
 
 struct Reconciliation {
@@ -34,7 +37,7 @@ struct Reconciliation {
     std::uint64_t counted_drops = 0;               ///< CamEvents the daemon said it dropped
     std::size_t deleted_pruned = 0;                ///< of the files: deleted as fetched
     std::size_t deleted_with_root = 0;             ///< of the files: deleted with the root
-    std::size_t deleted_with_root_announced = 0;   ///< of those: whose CamEvent arrived
+    std::size_t deleted_unannounced = 0;           ///< of those: deleted before their CamEvent came
     std::vector<std::string> files_without_event;  ///< ids, sorted
     std::vector<std::string> events_without_file;  ///< ids, sorted
     bool ok = false;

@@ -130,14 +130,24 @@ void SoakRun::read_only_fault(milliseconds hold) {
     }
 }
 
-// At once: there is nothing to restore, the daemon recreates the root itself.
-void SoakRun::root_deleted_fault() {
+// The station cut off first (the gate held for `hold`), so the root goes while CamEvents
+// of its newest images are still in the daemon's outbox: what it owes for files that are
+// gone must arrive all the same. Cleared at once after the deletion (nothing to restore:
+// the daemon recreates the root), and the gate opened again.
+void SoakRun::root_deleted_fault(milliseconds hold) {
+    parts_->gate.hold();
+    wait(hold);
     try {
-        const std::size_t images = parts_->ledger.delete_root();
-        say("root_deleted: " + std::to_string(images) + " image(s) deleted with the root");
+        std::size_t unannounced = 0;
+        for (const auto& id : parts_->ledger.delete_root())
+            if (!announced_.contains(id) && unannounced_when_deleted_.insert(id).second)
+                ++unannounced;
+        say("root_deleted: the root deleted; " + std::to_string(unannounced) +
+            " of its images before their CamEvent came");
     } catch (const std::exception& e) {
         fail(e.what());
     }
+    parts_->gate.release();
 }
 
 void SoakRun::check_aftermath(const FaultRecord& done) {
@@ -204,7 +214,7 @@ RecoveryWatch SoakRun::inject(const PlannedFault& f) {
             read_only_fault(f.hold);
             break;
         case FaultKind::RootDeleted:
-            root_deleted_fault();
+            root_deleted_fault(f.hold);
             break;
     }
     return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now

@@ -115,7 +115,7 @@ std::string to_markdown(const SoakReport& r) {
     row("images the soak deleted (still owed their CamEvent)",
         std::to_string(c.deleted_pruned) + " as fetched by the station, " +
             std::to_string(c.deleted_with_root) + " with the root (" +
-            std::to_string(c.deleted_with_root_announced) + " of these announced)");
+            std::to_string(c.deleted_unannounced) + " of these before their CamEvent came)");
     row("reconciliation", c.verdict);
     row("faults injected", std::to_string(r.faults.size()));
     row("largest control-loop latency",
@@ -169,7 +169,7 @@ Json to_json(const SoakReport& r) {
             {"counted_drops", c.counted_drops},
             {"deleted_pruned", c.deleted_pruned},
             {"deleted_with_root", c.deleted_with_root},
-            {"deleted_with_root_announced", c.deleted_with_root_announced},
+            {"deleted_unannounced", c.deleted_unannounced},
             {"files_without_event", c.files_without_event},
             {"events_without_file", c.events_without_file},
             {"reconciliation", c.verdict},

@@ -220,7 +220,8 @@ SoakReport SoakRun::report() {
     }
     const auto& ledger = parts_->ledger;
     r.reconciliation =
-        reconcile(event_ids_, ledger.ids(), drops, {ledger.pruned(), ledger.deleted_with_root()});
+        reconcile(event_ids_, ledger.ids(), drops,
+                  {ledger.pruned(), ledger.deleted_with_root(), unannounced_when_deleted_});
     if (!r.reconciliation.ok) r.failures.push_back("reconciliation: " + r.reconciliation.verdict);
     if (const auto bad = parts_->subscriber.malformed(); bad > 0)
         r.failures.push_back(std::to_string(bad) + " CamEvent/Status payload(s) were not JSON");

@@ -47,7 +47,7 @@ class SoakRun {
     void daemon_fault(FaultKind kind, std::chrono::milliseconds hold);
     void credentials_fault(std::chrono::milliseconds hold);
     void read_only_fault(std::chrono::milliseconds hold);
-    void root_deleted_fault();
+    void root_deleted_fault(std::chrono::milliseconds hold);
     /// After the recovery: what the fault must also have left behind (the refusal in
     /// Status, the journal and lock back in the recreated root); fails when missing.
     void check_aftermath(const FaultRecord& done);
@@ -64,6 +64,7 @@ class SoakRun {
     std::unique_ptr<Parts> parts_;
     std::vector<std::string> event_ids_;
     std::set<std::string> announced_;
+    std::set<std::string> unannounced_when_deleted_;  ///< root_deleted took them first
     std::optional<RecoveryWatch> watch_;
     std::vector<FaultRecord> faults_;
     std::vector<std::string> failures_;
