@@ -26,6 +26,7 @@ class BrokerGate {
     int port() const { return port_; }
     void hold() { held_ = true; }
     void release() { held_ = false; }
+    bool held() const { return held_; }
     /// Connections the daemon opened through the gate so far (each login attempt).
     std::uint64_t accepted() const { return accepted_; }
 

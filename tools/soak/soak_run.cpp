@@ -4,7 +4,6 @@
 #include <iostream>
 #include <thread>
 
-#include "tools/soak/fault_evidence.hpp"
 #include "tools/soak/soak_parts.hpp"
 
 namespace fg::soak {
@@ -87,13 +86,15 @@ void SoakRun::check_daemon() {
 
 void SoakRun::reconnect_subscriber() {
     // The gate holds the daemon back meanwhile: nothing is published while we are away.
+    // A fault that holds it already (root_deleted) keeps it held.
+    const bool held = parts_->gate.held();
     parts_->gate.hold();
     try {
         parts_->subscriber.connect();
     } catch (const std::exception& e) {
         fail(e.what());
     }
-    parts_->gate.release();
+    if (!held) parts_->gate.release();
 }
 
 void SoakRun::pump() {
