@@ -118,8 +118,11 @@ demo: deps
 	cmake --build --preset normal -j $(JOBS) --target $(DEMO_TARGETS)
 	sh scripts/demo.sh $(BUILD_DIR)
 
+# The bench table (build/bench/bench-table.md and .json; docs/performance.md) and every
+# benchmark program (their JSON in build/bench/). BENCH_QUICK=1: the table's short mode.
+BENCH_QUICK ?= 0
 bench: build
-	sh scripts/run-benchmarks.sh $(BUILD_DIR)
+	BENCH_QUICK=$(BENCH_QUICK) sh scripts/run-benchmarks.sh $(BUILD_DIR)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

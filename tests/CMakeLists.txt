@@ -108,6 +108,10 @@ add_test(NAME e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent
 set_tests_properties(e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent PROPERTIES
                      LABELS e2e RUN_SERIAL TRUE TIMEOUT 300 ${FG_FIXTURE_PROPERTIES})
 
+# fg-bench-table (tools/bench_table): `make bench`'s table; its smoke pass (label bench).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tools/bench_table ${PROJECT_BINARY_DIR}/tools/bench_table)
+target_link_libraries(bench_figures_test PRIVATE fg_bench_table_logic)
+
 # The install rules put the three programs and the demo image where GNUInstallDirs says.
 add_test(NAME build.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

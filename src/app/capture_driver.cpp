@@ -28,8 +28,10 @@ void CaptureDriver::start(ControlMode mode, std::optional<double> target_deg) {
 void CaptureDriver::on_telemetry(const MotorTelemetry& t) {
     if (!running_) return;
     const auto now = Clock::now();
+    event_at_ = now;
     handle(health_.on_telemetry(t, now));
     execute(cycle_.on_telemetry(t, now));
+    event_at_.reset();
 }
 
 void CaptureDriver::set_mode(ControlMode mode, std::optional<double> target_deg) {
@@ -155,6 +157,11 @@ void CaptureDriver::apply(const CaptureAction& action, Followups& f) {
             } else if constexpr (std::is_same_v<T, action::Trigger>) {
                 TriggerTag tag = act.tag;
                 tag.unix_ms = unix_now_ms();
+                if (tag.index == 0) {
+                    const auto issued = Clock::now();
+                    timing_.on_first_trigger(tag.cycle, event_at_.value_or(issued), issued,
+                                             unix_now_us());
+                }
                 std::vector<std::string> took = hooks_.trigger_all(tag);
                 if (tag.keep) f.kept.emplace(tag.cycle, std::move(took));
             } else if constexpr (std::is_same_v<T, action::CycleFinished>) {
@@ -165,6 +172,7 @@ void CaptureDriver::apply(const CaptureAction& action, Followups& f) {
                     spdlog::warn("cycle {}: no kept-frame answer from {} in time; moving on",
                                  act.cycle, names);
                 }
+                log_timing(act.cycle);
                 hooks_.on_finished(act.cycle);
             } else if constexpr (std::is_same_v<T, action::CycleAborted>) {
                 hooks_.on_aborted(act.cycle, act.reason);
@@ -175,6 +183,13 @@ void CaptureDriver::apply(const CaptureAction& action, Followups& f) {
             }
         },
         action);
+}
+
+void CaptureDriver::log_timing(std::uint64_t cycle) {
+    const auto& s = cycle_.settings();
+    const auto record =
+        timing_.on_finished(cycle, Clock::now(), s.settle_frames * s.trigger_spacing);
+    if (record) spdlog::debug("{}", format_cycle_timing(*record));
 }
 
 // Runs on the control thread. One timer, re-armed after every event, so the
@@ -194,10 +209,12 @@ void CaptureDriver::rearm() {
 void CaptureDriver::on_timer() {
     if (!running_) return;
     const auto now = Clock::now();
+    event_at_ = now;
     ++depth_;
     handle(health_.on_tick(now));
     execute(cycle_.on_tick(now));
     if (--depth_ == 0) rearm();
+    event_at_.reset();
 }
 
 }  // namespace fg

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/capture_cycle.hpp"
+#include "core/cycle_timing.hpp"
 #include "core/motor_health.hpp"
 
 namespace fg {
@@ -85,6 +86,7 @@ class CaptureDriver {
     void apply(const CaptureAction& action, Followups& f);
     void handle(const HealthEvents& events);
     void refresh_backlog();
+    void log_timing(std::uint64_t cycle);
     void update_hold();
     void rearm();
     void on_timer();
@@ -99,6 +101,9 @@ class CaptureDriver {
     std::string daemon_hold_;  ///< set_daemon_hold's reason; empty: none
     bool rehome_on_recovery_ = false;
     int depth_ = 0;  // execute() nesting: rearm once, at the outermost
+    // When the handler running now began (telemetry line, timer): "stationary" for timing_.
+    std::optional<TimePoint> event_at_;
+    CycleTiming timing_;  // one debug line per cycle (core/cycle_timing.hpp)
 };
 
 }  // namespace fg

@@ -4,6 +4,7 @@
 // links only fg_core) shares it. core/ never calls it: time is passed in.
 
 #include <chrono>
+#include <cstdint>
 
 #include "core/time.hpp"
 
@@ -12,6 +13,12 @@ namespace fg {
 inline UnixMs unix_now_ms() {
     using namespace std::chrono;
     return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+/// Unix microseconds: the cycle timing line's trigger time (core/cycle_timing.hpp).
+inline std::int64_t unix_now_us() {
+    using namespace std::chrono;
+    return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace fg

@@ -1,0 +1,129 @@
+#include "tools/bench_table/bench_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace fg::bench {
+
+std::string fmt(const char* format, double a, double b, double c, double d) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, format, a, b, c, d);
+    return buf;
+}
+
+std::string size_text(const RunResults& r) {
+    return fmt("%.0f×%.0f", r.width, r.height);
+}
+
+namespace {
+
+struct Denominator {
+    double fps = 0.0;
+    std::size_t layout = 0;
+};
+
+Denominator best_layout(const EncoderRuns& e) {
+    Denominator d;
+    for (std::size_t i = 0; i < e.before.size(); ++i) {
+        if (layout_fps(e, i) > d.fps) d = {layout_fps(e, i), i};
+    }
+    return d;
+}
+
+std::string denominator_text(const EncoderRuns& e, const Denominator& d) {
+    return fmt(
+        "in-process pool %.2f frames/s at %.0f workers (%.2f before, %.2f after the "
+        "daemon's run)",
+        d.fps, e.before[d.layout].workers, e.before[d.layout].frames_per_s,
+        e.after[d.layout].frames_per_s);
+}
+
+std::vector<Figure> throughput_figures(const RunResults& r) {
+    const char* pipe = "pipeline ratio";
+    const char* drop = "drop-free throughput";
+    if (!r.throughput || r.encoders.before.empty()) {
+        return {not_measured("pipeline_ratio", pipe, "≥ 0.95", "the daemon's run did not run"),
+                not_measured("drop_free", drop, "≥ 0.95, 0 dropped", "as above")};
+    }
+    const ThroughputResult& t = *r.throughput;
+    const Denominator d = best_layout(r.encoders);
+    const double ratio = d.fps > 0 ? t.frames_per_s / d.fps : 0.0;
+    const std::string daemon = fmt("daemon %.2f frames/s (%.0f saved in %.1f s)", t.frames_per_s,
+                                   static_cast<double>(t.saved), t.seconds);
+    Figure p = judged("pipeline_ratio", pipe, "≥ 0.95", ratio, 0.95, false,
+                      fmt("%.3f", ratio) + ": " + daemon + " ÷ " + denominator_text(r.encoders, d),
+                      "4 sim cameras (1 RGB8, 3 Mono8) " + size_text(r) +
+                          ", interval 0, no settle frames, pointed and still, CamEvents to a "
+                          "private mosquitto; both sides write, fsync and rename each file the "
+                          "same way (EncoderPool) on the same disk");
+    Figure f =
+        judged("drop_free", drop, "≥ 0.95 of the denominator, 0 dropped", ratio, 0.95, false,
+               fmt("%.3f of the denominator, %.0f dropped in the window (%.0f since start), "
+                   "%.0f cycles waited for the encoders",
+                   ratio, static_cast<double>(t.dropped), static_cast<double>(t.dropped_total),
+                   static_cast<double>(t.backlog_waits)),
+               "the same run as the pipeline ratio: back-pressure is on by default "
+               "([capture] backlog_wait_s = 10)");
+    if (t.dropped_total > 0) f.verdict = Verdict::Fail;
+    return {p, f};
+}
+
+Figure scaling_figure(const RunResults& r) {
+    const char* name = "encoder scaling";
+    if (r.encoders.before.size() < 2)
+        return not_measured("encoder_scaling", name, "≥ 1.8 on 2 cores", "fewer than 2 layouts");
+    const double one = layout_fps(r.encoders, 0);
+    const double two = layout_fps(r.encoders, 1);
+    const double ratio = one > 0 ? two / one : 0.0;
+    std::string note =
+        "the in-process EncoderPool, same 4 frames, each layout run before and "
+        "after the daemon's run (means)";
+    if (r.nproc != 2) note += "; this machine has " + std::to_string(r.nproc) + " cores";
+    return judged("encoder_scaling", name, "≥ 1.8 on 2 cores", ratio, 1.8, false,
+                  fmt("%.2f (2 workers %.2f frames/s ÷ 1 worker %.2f)", ratio, two, one), note);
+}
+
+Figure percentile_figure(const char* key, const char* name, const char* goal, double limit,
+                         const std::vector<double>& ms, const std::string& how) {
+    const auto p99 = percentile(ms, 99);
+    if (!p99) return not_measured(key, name, goal, "no cycle was timed: " + how);
+    return judged(key, name, goal, *p99, limit, true,
+                  fmt("p99 %.3f ms (p50 %.3f, max %.3f, n = %.0f)", *p99, *percentile(ms, 50),
+                      *std::max_element(ms.begin(), ms.end()), static_cast<double>(ms.size())),
+                  how);
+}
+
+}  // namespace
+
+double layout_fps(const EncoderRuns& e, std::size_t i) {
+    return (e.before.at(i).frames_per_s + e.after.at(i).frames_per_s) / 2.0;
+}
+
+std::vector<Figure> figures(const RunResults& r) {
+    std::vector<Figure> out = throughput_figures(r);
+    out.push_back(scaling_figure(r));
+    out.push_back(percentile_figure(
+        "cycle_overhead", "cycle overhead", "p99 ≤ 5 ms", 5.0,
+        r.throughput ? r.throughput->overhead_ms : std::vector<double>{},
+        "stationary to every kept frame enqueued minus the settle waits, the daemon's "
+        "\"cycle N timing\" debug line, cycles of the throughput run's window"));
+    Figure react = percentile_figure(
+        "reaction_latency", "reaction latency", "p99 ≤ 1 ms", 1.0,
+        r.reaction ? r.reaction->reaction_ms : std::vector<double>{},
+        "the harness is the motor controller on a pty: the line completing the stationary rule "
+        "written -> the daemon's first trigger (its log's Unix µs), 4 sim cameras " +
+            size_text(r) + " capturing back to back");
+    if (r.reaction && !r.reaction->in_daemon_ms.empty()) {
+        react.note += fmt("; inside the daemon alone (handler start -> trigger) p99 %.3f ms",
+                          *percentile(r.reaction->in_daemon_ms, 99));
+    }
+    out.push_back(react);
+    out.push_back(idle_figure(r));
+    out.push_back(memory_figure(r));
+    out.push_back(growth_figure(r));
+    out.push_back(startup_figure(r));
+    return out;
+}
+
+}  // namespace fg::bench

@@ -1,0 +1,225 @@
+#include "tools/bench_table/daemon_run.hpp"
+
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "core/cycle_timing.hpp"
+#include "io/wall_clock.hpp"
+#include "tests/support/mosquitto.hpp"
+#include "tests/support/mqtt_probe.hpp"
+#include "tests/support/process.hpp"
+#include "tests/support/tower_config.hpp"
+#include "tests/support/tower_under_test.hpp"
+#include "tools/bench_table/encoder_run.hpp"
+#include "tools/bench_table/machine_info.hpp"
+#include "tools/bench_table/pty_controller.hpp"
+#include "tools/soak/soak_tower.hpp"
+
+namespace fg::bench {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using fg::test::Json;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+double since(SteadyClock::time_point t0) {
+    return std::chrono::duration<double>(SteadyClock::now() - t0).count();
+}
+
+// The daemon and its broker and probe, for one run. Its files go into dir.
+struct Tower {
+    explicit Tower(const fs::path& d) : dir(d) {
+        fs::create_directories(dir);
+        broker.start();
+        probe.connect(broker.uri());
+        probe.subscribe(fg::test::topic("#"));
+    }
+    fg::test::TowerConfig config(std::uint32_t w, std::uint32_t h) const {
+        auto c = fg::test::TowerConfig::simulated(dir / "images", broker.uri());
+        c.cameras(tower_camera_names(), static_cast<int>(w), static_cast<int>(h));
+        return c;
+    }
+    void start(const fg::test::TowerConfig& c, bool sim) {
+        fg::test::write_file(dir / "firegimbal.ini", c.ini());
+        std::vector<std::string> argv{fg::test::bin_path("firegimbal"), "-c",
+                                      (dir / "firegimbal.ini").string(), "--log-level", "debug"};
+        if (sim) argv.push_back("--sim");
+        started = SteadyClock::now();
+        process = fg::test::Process::spawn(argv, log());
+    }
+    fs::path log() const { return dir / "firegimbal.log"; }
+    [[noreturn]] void fail(const std::string& what) const {
+        throw std::runtime_error(what + " (daemon log: " + log().string() + ")");
+    }
+    Json status() {
+        probe.clear();
+        const auto s = fg::test::wait_status(
+            probe, [](const Json&) { return true; }, 40s);
+        if (!s) fail("no Status within 40 s");
+        return *s;
+    }
+    void stop() {
+        process.signal(SIGTERM);
+        const auto code = process.wait_exit(30s);
+        if (code != 0) fail("the daemon did not exit 0 after SIGTERM");
+    }
+
+    fs::path dir;
+    fg::test::Mosquitto broker;
+    fg::test::MqttProbe probe;
+    fg::test::Process process;
+    SteadyClock::time_point started;
+};
+
+std::vector<CycleTimingRecord> timings(const fs::path& log, std::int64_t from_us,
+                                       std::int64_t to_us) {
+    std::ifstream in(log);
+    std::vector<CycleTimingRecord> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto r = parse_cycle_timing(line);
+        if (r && r->trigger_unix_us >= from_us && r->trigger_unix_us <= to_us) out.push_back(*r);
+    }
+    return out;
+}
+
+std::uint64_t counter(const Json& status, const char* name) {
+    return status.at("counters").at(name).get<std::uint64_t>();
+}
+
+// The largest sum of queued frames' bytes in the Status messages received so far.
+double queued_mib_max(const fg::test::MqttProbe& probe, std::uint32_t w, std::uint32_t h) {
+    double worst = 0.0;
+    for (const auto& m : probe.messages()) {
+        if (m.topic != fg::test::topic("Status")) continue;
+        const auto j = fg::test::json_of(m);
+        if (!j || !j->contains("queue_depths")) continue;
+        double bytes = 0.0;
+        for (const auto& [camera, depth] : j->at("queue_depths").items())
+            bytes += depth.get<double>() * w * h * (camera == "RGB" ? 3.0 : 1.0);
+        worst = std::max(worst, bytes / (1024.0 * 1024.0));
+    }
+    return worst;
+}
+
+// RSS once a second for `seconds`.
+void sample_rss(Tower& t, double seconds, std::vector<soak::Sample>& out) {
+    const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                              std::chrono::duration<double>(seconds));
+    auto next = SteadyClock::now();
+    while (SteadyClock::now() < end) {
+        if (const auto rss = soak::rss_mib(t.process.pid()))
+            out.push_back({since(t.started), *rss});
+        next += 1s;
+        std::this_thread::sleep_until(std::min(next, end));
+        if (!t.process.running()) t.fail("the daemon exited during the run");
+    }
+}
+
+}  // namespace
+
+ThroughputResult run_throughput(const RunLengths& len, std::uint32_t width, std::uint32_t height,
+                                const fs::path& dir) {
+    Tower t(dir);
+    auto c = t.config(width, height);
+    c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
+    t.start(c, true);
+    ThroughputResult r;
+    if (!fg::test::wait_event(
+            t.probe, [](const Json&) { return true; }, 60s))
+        t.fail("no CamEvent within 60 s of the start");
+    r.startup_s = since(t.started);
+    sample_rss(t, len.warmup_s, r.rss_mib);
+    const Json s0 = t.status();
+    const std::int64_t from_us = unix_now_us();
+    sample_rss(t, len.measure_s, r.rss_mib);
+    const std::int64_t to_us = unix_now_us();
+    r.queued_mib_max = queued_mib_max(t.probe, width, height);
+    const Json s1 = t.status();
+    r.seconds = s1.at("uptime_s").get<double>() - s0.at("uptime_s").get<double>();
+    r.saved = counter(s1, "frames_saved") - counter(s0, "frames_saved");
+    r.dropped = counter(s1, "frames_dropped") - counter(s0, "frames_dropped");
+    r.dropped_total = counter(s1, "frames_dropped");
+    r.backlog_waits = counter(s1, "backlog_waits") - counter(s0, "backlog_waits");
+    r.frames_per_s = r.seconds > 0 ? static_cast<double>(r.saved) / r.seconds : 0.0;
+    if (counter(s1, "frames_failed") > 0) t.fail("frames failed to save");
+    t.stop();
+    for (const auto& rec : timings(t.log(), from_us, to_us))
+        r.overhead_ms.push_back(rec.overhead_ms);
+    return r;
+}
+
+namespace {
+
+// Waits until no file under root has appeared or gone for `quiet` (nothing in flight).
+bool storage_quiet(const fs::path& root, std::chrono::milliseconds quiet,
+                   std::chrono::milliseconds timeout) {
+    auto count = [&] {
+        std::size_t n = 0;
+        std::error_code ec;
+        for (auto it = fs::recursive_directory_iterator(root, ec);
+             !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            ++n;
+        return n;
+    };
+    std::size_t last = count();
+    auto changed = SteadyClock::now();
+    return fg::test::wait_until(
+        [&] {
+            const std::size_t n = count();
+            if (n != last) {
+                last = n;
+                changed = SteadyClock::now();
+            }
+            return SteadyClock::now() - changed >= quiet;
+        },
+        timeout);
+}
+
+}  // namespace
+
+ReactionResult run_reaction(const RunLengths& len, std::uint32_t width, std::uint32_t height,
+                            const fs::path& dir) {
+    // 20 lines/s, the simulator's default rate; 200 ms "moving" > stop_delay_ms (100) and
+    // holds 4 lines >= stable_samples (3).
+    PtyController controller(kHeadingDeg, 50ms, 200ms);
+    Tower t(dir);
+    auto c = t.config(width, height);
+    for (const auto& name : tower_camera_names())
+        c.set("camera." + name, "backend", "sim");
+    c.set("serial", "device", controller.device());
+    c.remove("mqtt", "status_interval_s");  // the default: idle is measured as deployed
+    t.start(c, false);
+    if (!fg::test::wait_event(
+            t.probe, [](const Json&) { return true; }, 60s))
+        t.fail("no CamEvent within 60 s of the start");
+    const std::int64_t from_us = unix_now_us();
+    std::this_thread::sleep_for(std::chrono::duration<double>(len.reaction_s));
+    const std::int64_t to_us = unix_now_us();
+    const auto ack = fg::test::send_command(t.probe, R"({"cmd":"pause","id":"bench"})");
+    if (!ack || ack->payload.find("\"ok\":true") == std::string::npos) t.fail("pause refused");
+    if (!storage_quiet(dir / "images", 2s, 60s)) t.fail("frames still saved 60 s after pause");
+    ReactionResult r;
+    const auto cpu0 = cpu_seconds(t.process.pid());
+    const auto t0 = SteadyClock::now();
+    std::this_thread::sleep_for(std::chrono::duration<double>(len.idle_s));
+    const auto cpu1 = cpu_seconds(t.process.pid());
+    r.idle_seconds = since(t0);
+    if (!cpu0 || !cpu1) t.fail("cannot read the daemon's /proc/<pid>/stat");
+    r.idle_cpu_percent = (*cpu1 - *cpu0) / r.idle_seconds * 100.0;
+    t.stop();
+    std::vector<std::int64_t> triggers;
+    for (const auto& rec : timings(t.log(), from_us, to_us)) {
+        triggers.push_back(rec.trigger_unix_us);
+        r.in_daemon_ms.push_back(rec.reaction_ms);
+    }
+    r.reaction_ms = reaction_latencies_ms(controller.stationary_writes(), triggers);
+    return r;
+}
+
+}  // namespace fg::bench

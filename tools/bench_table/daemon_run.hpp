@@ -1,0 +1,58 @@
+#pragma once
+// fg-bench-table: the real daemon (`build/bin/firegimbal`) against a private mosquitto on a
+// free 127.0.0.1 port (tests/support), as a ground station sees it.
+//
+// run_throughput: `--sim`, the four tower cameras, interval 0, no settle frames, the gimbal
+// pointed and held still: start-up (spawn -> first CamEvent), frames saved per second and
+// dropped (Status counters over the measured window), RSS every second, the queued frames,
+// and each cycle's overhead (the daemon's "cycle N timing" debug line, core/cycle_timing).
+//
+// run_reaction: no `--sim` motor: the harness is the motor controller (pty_controller), the
+// cameras `backend = sim`; reaction latency (line written -> trigger issued), then the paused
+// daemon's CPU with telemetry still streaming.
+//
+// Threads: the caller's (plus the probe's Paho threads and the controller's own).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tools/soak/flat_fit.hpp"
+
+namespace fg::bench {
+
+struct RunLengths {
+    double warmup_s = 15.0;    ///< throughput: after the first CamEvent, before the window
+    double measure_s = 60.0;   ///< throughput window
+    double reaction_s = 30.0;  ///< reaction: cycles timed
+    double idle_s = 30.0;      ///< paused daemon's CPU
+};
+
+struct ThroughputResult {
+    double startup_s = 0.0;  ///< spawn -> first CamEvent received
+    double frames_per_s = 0.0;
+    std::uint64_t saved = 0;  ///< in the window
+    std::uint64_t dropped = 0;
+    std::uint64_t dropped_total = 0;    ///< since start, warm-up included
+    std::uint64_t backlog_waits = 0;    ///< in the window
+    double seconds = 0.0;               ///< the window, by the daemon's uptime_s
+    std::vector<double> overhead_ms;    ///< cycles triggered in the window
+    std::vector<soak::Sample> rss_mib;  ///< t = seconds since spawn
+    double queued_mib_max = 0.0;        ///< largest sum of queued frames' bytes seen in Status
+};
+
+ThroughputResult run_throughput(const RunLengths& len, std::uint32_t width, std::uint32_t height,
+                                const std::filesystem::path& dir);
+
+struct ReactionResult {
+    std::vector<double> reaction_ms;   ///< line written -> trigger issued
+    std::vector<double> in_daemon_ms;  ///< the daemon's own "reaction" (handler -> trigger)
+    double idle_cpu_percent = 0.0;     ///< of one core, paused
+    double idle_seconds = 0.0;
+};
+
+ReactionResult run_reaction(const RunLengths& len, std::uint32_t width, std::uint32_t height,
+                            const std::filesystem::path& dir);
+
+}  // namespace fg::bench

@@ -1,0 +1,147 @@
+// fg-bench-table: `make bench`'s table (docs/performance.md, The bench table). Runs the
+// in-process encoder pool, the real daemon against a private mosquitto, the daemon with the
+// harness as its motor controller, and the growth encodes; writes bench-table.md and
+// bench-table.json into --out and prints the Markdown.
+//
+//   fg-bench-table --out build/bench [--quick]
+//
+// FG_BENCH_SMOKE set (the ctest smoke pass): tiny frames and seconds-long runs, so the
+// harness is exercised end to end; its numbers mean nothing. Exit 0 when the table was
+// written, whatever the verdicts; 1 on a harness error; 64 on bad arguments.
+
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include "io/jxl_encoder.hpp"
+#include "io/malloc_tuning.hpp"
+#include "tools/bench_table/bench_report.hpp"
+#include "tools/bench_table/machine_info.hpp"
+
+namespace fs = std::filesystem;
+using namespace fg::bench;
+
+namespace {
+
+struct Mode {
+    std::string name = "full";
+    RunLengths lengths;
+    double pool_warmup_s = 2.0;
+    double pool_s = 10.0;
+    std::uint32_t width = 2464, height = 2056;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> growth_sizes{
+        {1232, 1028}, {2464, 2056}, {4000, 3000}};
+    int growth_repeats = 5;
+};
+
+Mode mode_for(bool quick, bool smoke) {
+    Mode m;
+    if (quick) {
+        m.name = "quick";
+        m.lengths = {8.0, 25.0, 15.0, 30.0};
+        m.pool_warmup_s = 1.0;
+        m.pool_s = 5.0;
+        m.growth_repeats = 3;
+    }
+    if (smoke) {
+        m.name = "smoke";
+        m.lengths = {1.0, 3.0, 3.0, 2.0};
+        m.pool_warmup_s = 0.2;
+        m.pool_s = 0.5;
+        m.width = 320;
+        m.height = 256;
+        m.growth_sizes = {{160, 128}, {320, 256}, {640, 512}};
+        m.growth_repeats = 1;
+    }
+    return m;
+}
+
+EncoderRuns pool_runs(const Mode& m, const std::vector<CameraFrame>& frames, const fs::path& dir,
+                      bool before, EncoderRuns e) {
+    for (int workers = 1; workers <= 2; ++workers) {
+        std::cerr << "fg-bench-table: in-process pool, " << workers << " worker(s)\n";
+        PoolRun r = run_pool(frames, workers, m.pool_warmup_s, m.pool_s,
+                             dir / ("pool-" + std::to_string(workers)));
+        (before ? e.before : e.after).push_back(r);
+    }
+    return e;
+}
+
+RunResults measure(const Mode& m, const fs::path& work) {
+    RunResults r;
+    r.lengths = m.lengths;
+    r.width = m.width;
+    r.height = m.height;
+    r.nproc = static_cast<int>(std::thread::hardware_concurrency());
+    const auto frames = tower_frames(m.width, m.height);
+    reset_own_peak_rss();
+    const double baseline = own_peak_rss_mib().value_or(0.0);
+    r.encoders = pool_runs(m, frames, work, true, {});
+    std::cerr << "fg-bench-table: the daemon, --sim, throughput\n";
+    r.throughput = run_throughput(m.lengths, m.width, m.height, work / "throughput");
+    r.encoders = pool_runs(m, frames, work, false, r.encoders);
+    r.encoders.working_set_mib = own_peak_rss_mib().value_or(baseline) - baseline;
+    std::cerr << "fg-bench-table: the daemon on the harness's pty, reaction and idle\n";
+    r.reaction = run_reaction(m.lengths, m.width, m.height, work / "reaction");
+    std::cerr << "fg-bench-table: growth\n";
+    r.growth.mono8 = growth(fg::PixelFormat::Mono8, m.growth_sizes, m.growth_repeats);
+    r.growth.rgb8 = growth(fg::PixelFormat::RGB8, m.growth_sizes, m.growth_repeats);
+    return r;
+}
+
+void write_table(const Table& t, const fs::path& out) {
+    const std::string md = render_markdown(t);
+    std::ofstream(out / "bench-table.md") << md;
+    std::ofstream(out / "bench-table.json") << to_json(t).dump(2) << "\n";
+    std::cout << md;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    fs::path out;
+    bool quick = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--out" && i + 1 < argc) {
+            out = argv[++i];
+        } else if (a == "--quick") {
+            quick = true;
+        } else {
+            std::cerr << "fg-bench-table: unknown argument '" << a
+                      << "': allowed --out DIR (required) and --quick\n";
+            return 64;
+        }
+    }
+    if (out.empty()) {
+        std::cerr << "fg-bench-table: --out DIR is required\n";
+        return 64;
+    }
+    try {
+        fg::tune_malloc_for_large_frames();  // as the daemon does at start-up
+        const Mode m = mode_for(quick, std::getenv("FG_BENCH_SMOKE") != nullptr);
+        fs::create_directories(out);
+        Table t;
+        t.machine.nproc = static_cast<int>(std::thread::hardware_concurrency());
+        t.machine.cpu_model = cpu_model();
+        t.machine.load_start = load_average();
+        t.machine.date_utc = utc_now();
+        t.machine.git_revision = git_revision(FG_SOURCE_DIR);
+        t.machine.mode = m.name;
+        t.machine.encoder = fg::jxl_encoder_name(default_jxl().encoder);
+        const fs::path work = out / "work";
+        fs::remove_all(work);
+        const RunResults r = measure(m, work);
+        fs::remove_all(work);
+        t.machine.load_end = load_average();
+        t.figures = figures(r);
+        write_table(t, out);
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "fg-bench-table: harness error: " << e.what() << "\n";
+        return 1;
+    }
+}
