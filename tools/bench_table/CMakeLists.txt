@@ -6,6 +6,11 @@ add_library(fg_bench_table_logic STATIC bench_figures.cpp bench_report.cpp bench
 target_include_directories(fg_bench_table_logic PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_bench_table_logic PUBLIC fg_soak_logic fg_io nlohmann_json::nlohmann_json)
 
+# The program and its smoke pass only where the benchmarks are built (not in the sanitizer
+# trees, which build no benchmark either: docs/development.md).
+if(NOT FG_BUILD_BENCHMARKS)
+    return()
+endif()
 add_executable(fg-bench-table main.cpp machine_info.cpp encoder_run.cpp pty_controller.cpp
                daemon_run.cpp ${PROJECT_SOURCE_DIR}/tools/soak/soak_tower.cpp)
 target_link_libraries(fg-bench-table PRIVATE fg_bench_table_logic fg_io fg_sim fg_test_support
@@ -13,11 +18,7 @@ target_link_libraries(fg-bench-table PRIVATE fg_bench_table_logic fg_io fg_sim f
 add_dependencies(fg-bench-table firegimbal)
 
 # The smoke pass (label bench, FG_BENCH_SMOKE): the whole harness on tiny frames for a few
-# seconds each, so it cannot rot; it asserts that the table is written, no timing. Only where
-# the benchmarks are built (not in the sanitizer trees, bench/CMakeLists.txt likewise).
-if(NOT FG_BUILD_BENCHMARKS)
-    return()
-endif()
+# seconds each, so it cannot rot; it asserts that the table is written, no timing.
 add_test(NAME bench.smoke.fg-bench-table
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:fg-bench-table>
                  -DOUT=${PROJECT_BINARY_DIR}/bench-smoke

@@ -78,8 +78,9 @@ Figure growth_figure(const RunResults& r) {
                       worst * 100, *mono * 100, *rgb * 100) +
                       growth_text("Mono8", r.growth.mono8) + " " +
                       growth_text("RGB8", r.growth.rgb8),
-                  "one JxlFrameEncoder, one thread, the default encoder, the simulated scene at "
-                  "each size; median of the repeats");
+                  "one JxlFrameEncoder, one thread, the default encoder; each size a centre crop "
+                  "of one render of the simulated scene at the largest size (the same detail "
+                  "per pixel); median of the repeats");
 }
 
 Figure startup_figure(const RunResults& r) {

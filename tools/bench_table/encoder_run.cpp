@@ -135,6 +135,27 @@ PoolRun run_pool(const std::vector<CameraFrame>& frames, int workers, double war
     return r;
 }
 
+namespace {
+
+// The w x h centre of `big` (bw wide), ch bytes a pixel.
+std::vector<std::uint8_t> centre_crop(const std::vector<std::uint8_t>& big, std::uint32_t bw,
+                                      std::uint32_t bh, std::uint32_t w, std::uint32_t h,
+                                      std::size_t ch) {
+    std::vector<std::uint8_t> out(std::size_t{w} * h * ch);
+    const std::size_t x0 = (bw - w) / 2;
+    const std::size_t y0 = (bh - h) / 2;
+    for (std::size_t y = 0; y < h; ++y) {
+        const auto* row = big.data() + ((y0 + y) * bw + x0) * ch;
+        std::copy(row, row + std::size_t{w} * ch, out.data() + y * w * ch);
+    }
+    return out;
+}
+
+}  // namespace
+
+// Every size is a centre crop of one render at the largest size, so each pixel holds the same
+// detail: a smaller render of the same field of view would pack more detail into each pixel
+// and compress differently, which is not what "linear in pixels" asks about.
 std::vector<GrowthPoint> growth(PixelFormat format,
                                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& sizes,
                                 int repeats) {
@@ -142,6 +163,14 @@ std::vector<GrowthPoint> growth(PixelFormat format,
     SceneParams p;
     p.fov_deg = sim.fov_deg;
     p.smoke_bearing_deg = sim.smoke_bearing_deg;
+    std::uint32_t bw = 0;
+    std::uint32_t bh = 0;
+    for (const auto& [w, h] : sizes) {
+        bw = std::max(bw, w);
+        bh = std::max(bh, h);
+    }
+    std::vector<std::uint8_t> big;
+    render_scene(p, kHeadingDeg, format, bw, bh, big);
     JxlFrameEncoder encoder;
     std::vector<GrowthPoint> out;
     for (const auto& [w, h] : sizes) {
@@ -150,7 +179,7 @@ std::vector<GrowthPoint> growth(PixelFormat format,
         f.format = format;
         f.width = w;
         f.height = h;
-        render_scene(p, kHeadingDeg, format, w, h, f.pixels.bytes());
+        f.pixels = PixelBuffer(centre_crop(big, bw, bh, w, h, channels(format)));
         std::vector<double> times;
         for (int i = 0; i <= repeats; ++i) {  // the first one warms up and is not counted
             const auto t0 = SteadyClock::now();
