@@ -65,17 +65,19 @@ TEST(BenchFigures, TheMarkdownShowsEachFigureBesideItsGoalAndTheMachine) {
 TEST(BenchFigures, AnyDroppedFrameFailsTheDropFreeFigure) {
     RunResults r;
     r.nproc = 2;
-    r.encoders.before = {{1, 10.0, 100, 10.0, 0}, {2, 19.0, 190, 10.0, 0}};
-    r.encoders.after = r.encoders.before;
+    r.encoders.rounds = {{{1, 10.0, 100, 10.0, 0}, {2, 18.0, 180, 10.0, 0}},
+                         {{1, 10.0, 100, 10.0, 0}, {2, 20.0, 200, 10.0, 0}}};
     ThroughputResult t;
     t.frames_per_s = 18.9;
+    t.window_fps = {18.9};
     t.seconds = 10;
     t.dropped_total = 1;
     r.throughput = t;
     const auto f = figures(r);
     ASSERT_EQ(f.size(), 9u);
     EXPECT_EQ(f[0].key, "pipeline_ratio");
-    EXPECT_EQ(f[0].verdict, Verdict::Pass);  // 18.9 / 19.0
+    EXPECT_EQ(f[0].verdict, Verdict::Pass);  // 18.9 / 19.0, the mean of the turns
+    EXPECT_NE(f[0].measured.find("0.995"), std::string::npos) << f[0].measured;
     EXPECT_EQ(f[1].key, "drop_free");
     EXPECT_EQ(f[1].verdict, Verdict::Fail);
     EXPECT_EQ(f[2].key, "encoder_scaling");

@@ -13,10 +13,10 @@
 
 namespace fg::bench {
 
-/// The in-process pool at 1 and 2 workers, measured before and after the daemon's run.
+/// The in-process pool at 1 and 2 workers, measured before the daemon's first window, between
+/// its windows and after its last: rounds[k] is the k-th turn, one PoolRun per layout.
 struct EncoderRuns {
-    std::vector<PoolRun> before;  ///< one per layout (workers 1, 2, ...)
-    std::vector<PoolRun> after;
+    std::vector<std::vector<PoolRun>> rounds;
     double working_set_mib = 0.0;  ///< peak RSS gain of the pool runs (encoders + in-flight)
 };
 
@@ -48,7 +48,7 @@ std::string size_text(const RunResults& r);
 /// snprintf with up to four numbers.
 std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0);
 
-/// The mean frames/s of layout i over before and after.
+/// The mean frames/s of layout i over the rounds.
 double layout_fps(const EncoderRuns& e, std::size_t i);
 
 }  // namespace fg::bench

@@ -37,10 +37,11 @@ Figure memory_figure(const RunResults& r) {
             (flat.judged
                  ? fmt("; rise %.1f MiB over the window (allowed %.1f)", flat.rise, flat.allowed)
                  : std::string("; flatness not judged (too few samples)")),
-        fmt("the throughput run's RSS once a second; the working set is the in-process pool's "
-            "peak RSS gain (its encoders and in-flight frames, default encoder); flat is judged "
-            "over %.0f s, not 10 minutes (a 10-minute run: make soak DURATION=10m)",
-            r.lengths.measure_s));
+        fmt("the throughput run's RSS once a second in its windows; the working set is the "
+            "in-process pool's peak RSS gain (its encoders and in-flight frames, default "
+            "encoder); flat is judged over %.0f windows of %.0f s, not 10 minutes (a 10-minute "
+            "run: make soak DURATION=10m)",
+            static_cast<double>(r.lengths.rounds), r.lengths.measure_s));
     if (flat.judged && !flat.flat) f.verdict = Verdict::Fail;
     return f;
 }

@@ -13,6 +13,7 @@
 #include "tests/support/process.hpp"
 #include "tests/support/tower_config.hpp"
 #include "tests/support/tower_under_test.hpp"
+#include "tools/bench_table/bench_report.hpp"  // fmt
 #include "tools/bench_table/encoder_run.hpp"
 #include "tools/bench_table/machine_info.hpp"
 #include "tools/bench_table/pty_controller.hpp"
@@ -30,6 +31,8 @@ namespace {
 double since(SteadyClock::time_point t0) {
     return std::chrono::duration<double>(SteadyClock::now() - t0).count();
 }
+
+}  // namespace
 
 // The daemon and its broker and probe, for one run. Its files go into dir.
 struct Tower {
@@ -76,6 +79,8 @@ struct Tower {
     SteadyClock::time_point started;
 };
 
+namespace {
+
 std::vector<CycleTimingRecord> timings(const fs::path& log, std::int64_t from_us,
                                        std::int64_t to_us) {
     std::ifstream in(log);
@@ -121,41 +126,6 @@ void sample_rss(Tower& t, double seconds, std::vector<soak::Sample>& out) {
     }
 }
 
-}  // namespace
-
-ThroughputResult run_throughput(const RunLengths& len, std::uint32_t width, std::uint32_t height,
-                                const fs::path& dir) {
-    Tower t(dir);
-    auto c = t.config(width, height);
-    c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
-    t.start(c, true);
-    ThroughputResult r;
-    if (!fg::test::wait_event(
-            t.probe, [](const Json&) { return true; }, 60s))
-        t.fail("no CamEvent within 60 s of the start");
-    r.startup_s = since(t.started);
-    sample_rss(t, len.warmup_s, r.rss_mib);
-    const Json s0 = t.status();
-    const std::int64_t from_us = unix_now_us();
-    sample_rss(t, len.measure_s, r.rss_mib);
-    const std::int64_t to_us = unix_now_us();
-    r.queued_mib_max = queued_mib_max(t.probe, width, height);
-    const Json s1 = t.status();
-    r.seconds = s1.at("uptime_s").get<double>() - s0.at("uptime_s").get<double>();
-    r.saved = counter(s1, "frames_saved") - counter(s0, "frames_saved");
-    r.dropped = counter(s1, "frames_dropped") - counter(s0, "frames_dropped");
-    r.dropped_total = counter(s1, "frames_dropped");
-    r.backlog_waits = counter(s1, "backlog_waits") - counter(s0, "backlog_waits");
-    r.frames_per_s = r.seconds > 0 ? static_cast<double>(r.saved) / r.seconds : 0.0;
-    if (counter(s1, "frames_failed") > 0) t.fail("frames failed to save");
-    t.stop();
-    for (const auto& rec : timings(t.log(), from_us, to_us))
-        r.overhead_ms.push_back(rec.overhead_ms);
-    return r;
-}
-
-namespace {
-
 // Waits until no file under root has appeared or gone for `quiet` (nothing in flight).
 bool storage_quiet(const fs::path& root, std::chrono::milliseconds quiet,
                    std::chrono::milliseconds timeout) {
@@ -182,6 +152,67 @@ bool storage_quiet(const fs::path& root, std::chrono::milliseconds quiet,
 }
 
 }  // namespace
+
+ThroughputSession::ThroughputSession(std::uint32_t width, std::uint32_t height, const fs::path& dir)
+    : tower_(std::make_unique<Tower>(dir)), width_(width), height_(height) {
+    auto c = tower_->config(width, height);
+    c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
+    tower_->start(c, true);
+    if (!fg::test::wait_event(
+            tower_->probe, [](const Json&) { return true; }, 60s))
+        tower_->fail("no CamEvent within 60 s of the start");
+    r_.startup_s = since(tower_->started);
+}
+
+ThroughputSession::~ThroughputSession() = default;
+
+void ThroughputSession::window(double warmup_s, double measure_s) {
+    Tower& t = *tower_;
+    if (paused_) {
+        const auto ack = fg::test::send_command(
+            t.probe, fmt("{\"cmd\":\"point\",\"heading\":%.1f}", kHeadingDeg));
+        if (!ack || ack->payload.find("\"ok\":true") == std::string::npos)
+            t.fail("point (resume) refused");
+        paused_ = false;
+    }
+    sample_rss(t, warmup_s, r_.rss_mib);
+    const Json s0 = t.status();
+    const std::int64_t from_us = unix_now_us();
+    sample_rss(t, measure_s, r_.rss_mib);
+    windows_.emplace_back(from_us, unix_now_us());
+    r_.queued_mib_max = std::max(r_.queued_mib_max, queued_mib_max(t.probe, width_, height_));
+    const Json s1 = t.status();
+    const double seconds = s1.at("uptime_s").get<double>() - s0.at("uptime_s").get<double>();
+    const std::uint64_t saved = counter(s1, "frames_saved") - counter(s0, "frames_saved");
+    r_.seconds += seconds;
+    r_.saved += saved;
+    r_.dropped += counter(s1, "frames_dropped") - counter(s0, "frames_dropped");
+    r_.dropped_total = counter(s1, "frames_dropped");
+    r_.backlog_waits += counter(s1, "backlog_waits") - counter(s0, "backlog_waits");
+    r_.window_fps.push_back(seconds > 0 ? static_cast<double>(saved) / seconds : 0.0);
+    r_.frames_per_s = r_.seconds > 0 ? static_cast<double>(r_.saved) / r_.seconds : 0.0;
+    if (counter(s1, "frames_failed") > 0) t.fail("frames failed to save");
+}
+
+void ThroughputSession::pause() {
+    // A fresh id each time: the daemon answers a repeated id without running it again.
+    const auto ack =
+        fg::test::send_command(tower_->probe, fmt("{\"cmd\":\"pause\",\"id\":\"bench-pause-%.0f\"}",
+                                                  static_cast<double>(windows_.size())));
+    if (!ack || ack->payload.find("\"ok\":true") == std::string::npos)
+        tower_->fail("pause refused");
+    if (!storage_quiet(tower_->dir / "images", 2s, 60s))
+        tower_->fail("frames still saved 60 s after pause");
+    paused_ = true;
+}
+
+ThroughputResult ThroughputSession::finish() {
+    tower_->stop();
+    for (const auto& [from_us, to_us] : windows_)
+        for (const auto& rec : timings(tower_->log(), from_us, to_us))
+            r_.overhead_ms.push_back(rec.overhead_ms);
+    return r_;
+}
 
 ReactionResult run_reaction(const RunLengths& len, std::uint32_t width, std::uint32_t height,
                             const fs::path& dir) {

@@ -2,7 +2,7 @@
 // fg-bench-table: the real daemon (`build/bin/firegimbal`) against a private mosquitto on a
 // free 127.0.0.1 port (tests/support), as a ground station sees it.
 //
-// run_throughput: `--sim`, the four tower cameras, interval 0, no settle frames, the gimbal
+// ThroughputSession: `--sim`, the four tower cameras, interval 0, no settle frames, the gimbal
 // pointed and held still: start-up (spawn -> first CamEvent), frames saved per second and
 // dropped (Status counters over the measured window), RSS every second, the queued frames,
 // and each cycle's overhead (the daemon's "cycle N timing" debug line, core/cycle_timing).
@@ -15,7 +15,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tools/soak/flat_fit.hpp"
@@ -23,16 +25,18 @@
 namespace fg::bench {
 
 struct RunLengths {
-    double warmup_s = 15.0;    ///< throughput: after the first CamEvent, before the window
-    double measure_s = 60.0;   ///< throughput window
+    int rounds = 3;            ///< throughput windows, the pool measured before and after each
+    double warmup_s = 5.0;     ///< throughput: after a (re)start, before each window
+    double measure_s = 20.0;   ///< each throughput window
     double reaction_s = 30.0;  ///< reaction: cycles timed
     double idle_s = 30.0;      ///< paused daemon's CPU
 };
 
 struct ThroughputResult {
-    double startup_s = 0.0;  ///< spawn -> first CamEvent received
-    double frames_per_s = 0.0;
-    std::uint64_t saved = 0;  ///< in the window
+    double startup_s = 0.0;          ///< spawn -> first CamEvent received
+    double frames_per_s = 0.0;       ///< every window together
+    std::vector<double> window_fps;  ///< each window's
+    std::uint64_t saved = 0;         ///< in the windows
     std::uint64_t dropped = 0;
     std::uint64_t dropped_total = 0;    ///< since start, warm-up included
     std::uint64_t backlog_waits = 0;    ///< in the window
@@ -42,8 +46,33 @@ struct ThroughputResult {
     double queued_mib_max = 0.0;        ///< largest sum of queued frames' bytes seen in Status
 };
 
-ThroughputResult run_throughput(const RunLengths& len, std::uint32_t width, std::uint32_t height,
-                                const std::filesystem::path& dir);
+struct Tower;
+
+/// The throughput run as windows between which the daemon is paused (the in-process pool
+/// then runs alone), so its frames/s and the pool's are measured in turns on the same load.
+class ThroughputSession {
+  public:
+    /// Starts the broker and the daemon; returns once the first CamEvent arrived (start-up).
+    ThroughputSession(std::uint32_t width, std::uint32_t height, const std::filesystem::path& dir);
+    ~ThroughputSession();
+    ThroughputSession(const ThroughputSession&) = delete;
+    ThroughputSession& operator=(const ThroughputSession&) = delete;
+
+    /// Resumes a paused daemon (Command point), waits warmup_s, measures measure_s.
+    void window(double warmup_s, double measure_s);
+    /// Command pause; returns once no file has appeared or gone for 2 s.
+    void pause();
+    /// Stops the daemon (SIGTERM, expects exit 0); what the windows measured.
+    ThroughputResult finish();
+
+  private:
+    std::unique_ptr<Tower> tower_;
+    std::uint32_t width_;
+    std::uint32_t height_;
+    bool paused_ = false;
+    ThroughputResult r_;
+    std::vector<std::pair<std::int64_t, std::int64_t>> windows_;  ///< Unix us, from and to
+};
 
 struct ReactionResult {
     std::vector<double> reaction_ms;   ///< line written -> trigger issued

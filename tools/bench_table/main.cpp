@@ -29,8 +29,8 @@ namespace {
 struct Mode {
     std::string name = "full";
     RunLengths lengths;
-    double pool_warmup_s = 2.0;
-    double pool_s = 10.0;
+    double pool_warmup_s = 1.0;
+    double pool_s = 6.0;
     std::uint32_t width = 2464, height = 2056;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> growth_sizes{
         {1232, 1028}, {2464, 2056}, {4000, 3000}};
@@ -41,14 +41,13 @@ Mode mode_for(bool quick, bool smoke) {
     Mode m;
     if (quick) {
         m.name = "quick";
-        m.lengths = {8.0, 25.0, 15.0, 30.0};
-        m.pool_warmup_s = 1.0;
-        m.pool_s = 5.0;
+        m.lengths = {2, 4.0, 10.0, 15.0, 30.0};
+        m.pool_s = 4.0;
         m.growth_repeats = 3;
     }
     if (smoke) {
         m.name = "smoke";
-        m.lengths = {1.0, 3.0, 3.0, 2.0};
+        m.lengths = {2, 1.0, 2.0, 3.0, 2.0};
         m.pool_warmup_s = 0.2;
         m.pool_s = 0.5;
         m.width = 320;
@@ -59,15 +58,33 @@ Mode mode_for(bool quick, bool smoke) {
     return m;
 }
 
-EncoderRuns pool_runs(const Mode& m, const std::vector<CameraFrame>& frames, const fs::path& dir,
-                      bool before, EncoderRuns e) {
+std::vector<PoolRun> pool_turn(const Mode& m, const std::vector<CameraFrame>& frames,
+                               const fs::path& dir) {
+    std::vector<PoolRun> turn;
     for (int workers = 1; workers <= 2; ++workers) {
         std::cerr << "fg-bench-table: in-process pool, " << workers << " worker(s)\n";
-        PoolRun r = run_pool(frames, workers, m.pool_warmup_s, m.pool_s,
-                             dir / ("pool-" + std::to_string(workers)));
-        (before ? e.before : e.after).push_back(r);
+        turn.push_back(run_pool(frames, workers, m.pool_warmup_s, m.pool_s,
+                                dir / ("pool-" + std::to_string(workers))));
     }
-    return e;
+    return turn;
+}
+
+// Pool, daemon window, pool, daemon window, ..., pool: the ratios' two sides in turns.
+void throughput_turns(const Mode& m, const fs::path& work, RunResults& r) {
+    const auto frames = tower_frames(m.width, m.height);
+    reset_own_peak_rss();
+    const double baseline = own_peak_rss_mib().value_or(0.0);
+    r.encoders.rounds.push_back(pool_turn(m, frames, work));
+    std::cerr << "fg-bench-table: the daemon, --sim, throughput\n";
+    ThroughputSession daemon(m.width, m.height, work / "throughput");
+    for (int k = 0; k < m.lengths.rounds; ++k) {
+        std::cerr << "fg-bench-table: the daemon's window " << k + 1 << "\n";
+        daemon.window(m.lengths.warmup_s, m.lengths.measure_s);
+        daemon.pause();
+        r.encoders.rounds.push_back(pool_turn(m, frames, work));
+    }
+    r.throughput = daemon.finish();
+    r.encoders.working_set_mib = own_peak_rss_mib().value_or(baseline) - baseline;
 }
 
 RunResults measure(const Mode& m, const fs::path& work) {
@@ -76,14 +93,7 @@ RunResults measure(const Mode& m, const fs::path& work) {
     r.width = m.width;
     r.height = m.height;
     r.nproc = static_cast<int>(std::thread::hardware_concurrency());
-    const auto frames = tower_frames(m.width, m.height);
-    reset_own_peak_rss();
-    const double baseline = own_peak_rss_mib().value_or(0.0);
-    r.encoders = pool_runs(m, frames, work, true, {});
-    std::cerr << "fg-bench-table: the daemon, --sim, throughput\n";
-    r.throughput = run_throughput(m.lengths, m.width, m.height, work / "throughput");
-    r.encoders = pool_runs(m, frames, work, false, r.encoders);
-    r.encoders.working_set_mib = own_peak_rss_mib().value_or(baseline) - baseline;
+    throughput_turns(m, work, r);
     std::cerr << "fg-bench-table: the daemon on the harness's pty, reaction and idle\n";
     r.reaction = run_reaction(m.lengths, m.width, m.height, work / "reaction");
     std::cerr << "fg-bench-table: growth\n";
