@@ -92,7 +92,7 @@ std::vector<Figure> throughput_figures(const RunResults& r) {
                           "same way (EncoderPool) on the same disk");
     Figure f =
         judged("drop_free", drop, "≥ 0.95 of the denominator, 0 dropped", ratio, 0.95, false,
-               fmt("%.3f of the denominator, %.0f dropped in the window (%.0f since start), "
+               fmt("%.3f of the denominator, %.0f dropped in the windows (%.0f since start), "
                    "%.0f cycles waited for the encoders",
                    ratio, static_cast<double>(t.dropped), static_cast<double>(t.dropped_total),
                    static_cast<double>(t.backlog_waits)),
@@ -143,7 +143,7 @@ std::vector<Figure> figures(const RunResults& r) {
         "cycle_overhead", "cycle overhead", "p99 ≤ 5 ms", 5.0,
         r.throughput ? r.throughput->overhead_ms : std::vector<double>{},
         "stationary to every kept frame enqueued minus the settle waits, the daemon's "
-        "\"cycle N timing\" debug line, cycles of the throughput run's window"));
+        "\"cycle N timing\" debug line, cycles of the throughput run's windows"));
     Figure react = percentile_figure(
         "reaction_latency", "reaction latency", "p99 ≤ 1 ms", 1.0,
         r.reaction ? r.reaction->reaction_ms : std::vector<double>{},
