@@ -16,6 +16,9 @@ add_executable(fg-bench-table main.cpp machine_info.cpp encoder_run.cpp pty_cont
 target_link_libraries(fg-bench-table PRIVATE fg_bench_table_logic fg_io fg_sim fg_test_support
                       Threads::Threads)
 add_dependencies(fg-bench-table firegimbal)
+# It inherits the test programs' compile options from fg_test_support (-O0 in the normal
+# preset): only the harness's own code; what it measures (EncoderPool, the encoders, the
+# daemon) is in the libraries and programs, built RelWithDebInfo.
 
 # The smoke pass (label bench, FG_BENCH_SMOKE): the whole harness on tiny frames for a few
 # seconds each, so it cannot rot; it asserts that the table is written, no timing.
