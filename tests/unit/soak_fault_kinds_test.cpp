@@ -84,6 +84,17 @@ TEST(FaultEvidence, ARefusedLoginShowsOnlyConnectedAgainWithMoreFailedConnectsAn
     EXPECT_FALSE(shows_refused_login(json::object(), -1)) << "no broker object";
 }
 
+TEST(FaultEvidence, RefusedLoginsCountsTheDaemonsRefusalLinesOnly) {
+    const std::string refusal =
+        "warning MQTT: cannot connect to tcp://127.0.0.1:1883: MQTT error [5]: CONNACK return "
+        "code (refused: not authorized) (attempt ";
+    EXPECT_EQ(refused_logins(""), 0u);
+    EXPECT_EQ(refused_logins("info MQTT: connected\nwarning MQTT: cannot connect to x: "
+                             "connection refused (attempt 1)\n"),
+              0u);
+    EXPECT_EQ(refused_logins(refusal + "1); retrying\n" + refusal + "2); retrying\n"), 2u);
+}
+
 TEST(FaultEvidence, FailedConnectsIsZeroBeforeTheFirstStatus) {
     EXPECT_EQ(failed_connects(json()), 0);
     EXPECT_EQ(failed_connects(status_with_broker(true, 4, nullptr)), 4);

@@ -30,6 +30,15 @@ bool shows_refused_login(const nlohmann::json& status, std::int64_t failed_befor
            e->get<std::string>().find("not authorized") != std::string::npos;
 }
 
+std::size_t refused_logins(std::string_view daemon_log) {
+    constexpr std::string_view kRefused = "not authorized) (attempt ";
+    std::size_t n = 0;
+    for (auto at = daemon_log.find(kRefused); at != std::string_view::npos;
+         at = daemon_log.find(kRefused, at + kRefused.size()))
+        ++n;
+    return n;
+}
+
 bool shows_read_only_hold(const nlohmann::json& status) {
     if (!status.is_object()) return false;
     const auto h = status.find("capture_held");

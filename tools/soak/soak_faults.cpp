@@ -8,6 +8,7 @@
 
 #include <csignal>
 
+#include "tests/support/process.hpp"
 #include "tools/soak/fault_evidence.hpp"
 #include "tools/soak/soak_parts.hpp"
 
@@ -86,13 +87,19 @@ void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
 
 // The operator changes the tower's password on the broker only; mosquitto 2 drops a
 // client whose login no longer holds when it re-reads the file (SIGHUP). The soak's
-// subscriber logs in as its own user and stays. Held until the tower has tried to log in
-// again at least once (a connection through the gate after the change), so the refusal
-// really happened; then restored, and the refusal must show in Status (check_aftermath).
+// subscriber logs in as its own user and stays. Held until the daemon's log shows a
+// login refused after the change, so the refusal really happened (a connection through
+// the gate is not enough: on a busy machine its CONNECT can reach mosquitto after the
+// restore and succeed); then restored, and the refusal must show in Status
+// (check_aftermath).
 void SoakRun::credentials_fault(milliseconds hold) {
     auto& p = *parts_;
     const std::int64_t failed_before = failed_connects(last_status_);
     const std::uint64_t connections = p.gate.accepted();
+    const auto refused_so_far = [&] {
+        return refused_logins(fg::test::read_file(p.tower.log_path()));
+    };
+    const std::size_t refused_before = refused_so_far();
     try {
         fg::test::Mosquitto::add_password(p.passwords, kTower, kRevokedPassword);
         p.broker.reload();
@@ -102,6 +109,11 @@ void SoakRun::credentials_fault(milliseconds hold) {
                 "credentials_revoked: the tower did not log in again within 30 s of the change "
                 "(did mosquitto drop it?); broker log " +
                 p.broker.log_path().string());
+        if (!wait_until([&] { return refused_so_far() > refused_before; }, kNoticeTimeout))
+            fail(
+                "credentials_revoked: no refused login in the daemon's log within 30 s of "
+                "the change; log " +
+                p.tower.log_path().string());
         await_status([failed_before](const nlohmann::json& s) {
             return shows_refused_login(s, failed_before);
         });
