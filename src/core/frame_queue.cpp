@@ -33,7 +33,7 @@ std::optional<Frame> FrameQueue::pop_next() {
     auto it = start;
     for (std::size_t seen = 0; seen < queues_.size(); ++seen) {
         if (it == queues_.end()) it = queues_.begin();
-        if (!it->second.empty() && !in_progress_.contains(it->first)) {
+        if (ready(it->first, it->second)) {
             Frame frame = std::move(it->second.front());
             it->second.pop_front();
             --total_;
@@ -50,9 +50,13 @@ void FrameQueue::finished(const std::string& camera) {
     in_progress_.erase(camera);
 }
 
+bool FrameQueue::ready(const std::string& camera, const std::deque<Frame>& queued) const {
+    return !queued.empty() && !in_progress_.contains(camera);
+}
+
 bool FrameQueue::has_ready() const {
     for (const auto& [camera, q] : queues_) {
-        if (!q.empty() && !in_progress_.contains(camera)) return true;
+        if (ready(camera, q)) return true;
     }
     return false;
 }

@@ -53,6 +53,9 @@ class FrameQueue {
     std::map<std::string, std::size_t> depths() const;
 
   private:
+    /// The camera has a frame queued and none in progress: pop_next() may take it.
+    bool ready(const std::string& camera, const std::deque<Frame>& queued) const;
+
     std::size_t depth_;
     std::size_t total_ = 0;
     std::uint64_t dropped_ = 0;
