@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tools/soak/soak_tower.hpp"
+
 namespace fg::bench {
 
 std::array<double, 3> load_average() {
@@ -67,15 +69,7 @@ std::optional<double> cpu_seconds(int pid) {
 }
 
 std::optional<double> own_peak_rss_mib() {
-    std::ifstream in("/proc/self/status");
-    std::string line;
-    while (std::getline(in, line)) {
-        if (!line.starts_with("VmHWM:")) continue;
-        std::istringstream fields(line.substr(6));
-        double kib = 0.0;
-        if (fields >> kib) return kib / 1024.0;
-    }
-    return std::nullopt;
+    return soak::proc_status_mib("/proc/self/status", "VmHWM:");
 }
 
 bool reset_own_peak_rss() {

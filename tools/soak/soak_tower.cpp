@@ -7,16 +7,20 @@ namespace fg::soak {
 
 namespace fs = std::filesystem;
 
-std::optional<double> rss_mib(int pid) {
-    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+std::optional<double> proc_status_mib(const std::string& status_path, std::string_view field) {
+    std::ifstream in(status_path);
     std::string line;
     while (std::getline(in, line)) {
-        if (!line.starts_with("VmRSS:")) continue;
-        std::istringstream fields(line.substr(6));
+        if (!line.starts_with(field)) continue;
+        std::istringstream fields(line.substr(field.size()));
         double kib = 0.0;
         if (fields >> kib) return kib / 1024.0;
     }
     return std::nullopt;
+}
+
+std::optional<double> rss_mib(int pid) {
+    return proc_status_mib("/proc/" + std::to_string(pid) + "/status", "VmRSS:");
 }
 
 std::optional<int> open_fds(int pid) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tests/support/process.hpp"
@@ -51,6 +52,9 @@ class SoakTower {
     bool live_ = false;
 };
 
+/// A "<field> <n> kB" line of a /proc status file (`field` with its colon, "VmHWM:") in
+/// MiB; nullopt when the file or the line cannot be read.
+std::optional<double> proc_status_mib(const std::string& status_path, std::string_view field);
 /// VmRSS of `pid` in MiB from /proc; nullopt when it cannot be read.
 std::optional<double> rss_mib(int pid);
 /// Entries of /proc/<pid>/fd; nullopt when it cannot be read.
