@@ -6,10 +6,9 @@
 #include "core/cycle_messages.hpp"
 #include "core/heading.hpp"
 #include "core/heading_spread.hpp"
+#include "core/stationary_rule.hpp"
 
 namespace fg {
-
-static constexpr double kHeadingEpsilon = 1e-9;  // so 0.1 apart counts as within 0.1
 
 CaptureCycle::CaptureCycle(CycleSettings settings)
     : s_(validated_cycle_settings(settings)), plan_(s_.plan), backlog_(s_.backlog_wait) {}
@@ -296,7 +295,9 @@ bool CaptureCycle::next_leg(TimePoint now, Actions& out) {
 
 bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
     if (now >= stop_requested_ + s_.stop_timeout) {
-        abort_cycle(stop_timeout_reason(s_.stop_timeout, samples_.empty(), last_), out, true);
+        abort_cycle(
+            stop_timeout_reason(s_.stop_timeout, samples_.empty(), last_, commanded_heading()), out,
+            true);
         if (cycle_mode_ == ControlMode::Sweep) {
             plan_.skip();  // an unreachable heading must not stall the whole sweep
             arrived_at_.reset();
@@ -314,9 +315,12 @@ bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
 }
 
 bool CaptureCycle::stationary() const {
-    if (samples_.size() < static_cast<std::size_t>(s_.stable_samples)) return false;
-    if (last_->is_moving != s_.stationary_is_moving) return false;
-    return circular_spread_deg(samples_) <= s_.heading_tolerance_deg + kHeadingEpsilon;
+    return last_ && is_stationary(samples_, *last_, commanded_heading(), s_);
+}
+
+std::optional<double> CaptureCycle::commanded_heading() const {
+    if (legs_.empty()) return std::nullopt;  // `p`: the controller picks the next stop
+    return legs_.front();
 }
 
 bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {

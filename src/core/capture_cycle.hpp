@@ -21,7 +21,9 @@
 //
 // Stationary means: is_moving == stationary_is_moving, the last stable_samples
 // headings received after the stop request lie within heading_tolerance_deg
-// (circularly), and at least stop_delay_ms have passed since the stop request.
+// (circularly), a kd leg's gimbal rests within arrival_tolerance_deg of the
+// commanded heading, and at least stop_delay_ms have passed since the stop request
+// (core/stationary_rule.hpp).
 // docs/capture-cycle.md has the full rules and a timeline.
 //
 // Threading: not thread-safe and never calls back; the app's control thread owns
@@ -155,6 +157,8 @@ class CaptureCycle {
     void abort_cycle(std::string reason, Actions& out, bool stop_timeout = false);
     bool can_start() const;
     bool stationary() const;
+    /// The heading of the leg under way (kd), or none for `p` and a paused capture_now.
+    std::optional<double> commanded_heading() const;
 
     CycleSettings s_;
     Phase phase_ = Phase::Waiting;

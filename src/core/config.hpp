@@ -69,6 +69,7 @@ struct Config {
         int stationary_is_moving =
             1;  ///< [motion] stationary_is_moving: is_moving value meaning still, 0|1
         double heading_tolerance_deg = 0.2;  ///< [motion] heading_tolerance_deg: [0, 10], 0.2
+        double arrival_tolerance_deg = 1.0;  ///< [motion] arrival_tolerance_deg: [0.01, 180], 1
         int stable_samples = 3;              ///< [motion] stable_samples: [1, 1000], 3
         int stop_delay_ms = 100;             ///< [motion] stop_delay_ms: [100, 60000], 100
         double stop_timeout_s = 30.0;        ///< [motion] stop_timeout_s: [0.5, 3600], 30

@@ -4,6 +4,7 @@
 
 #include "core/config_key_kinds.hpp"
 #include "core/config_keys_live.hpp"
+#include "core/config_keys_motion.hpp"
 #include "core/config_keys_sim_control.hpp"
 #include "core/config_keys_storage.hpp"
 #include "core/sweep_plan.hpp"
@@ -244,7 +245,8 @@ std::vector<GlobalKey> build_global_keys() {
          {tower_serial_motion_keys(), capture_storage_jxl_keys(), sweep_homing_health_keys(),
           mqtt_keys(), sim_keys(), sim_control_keys(), live_keys()})
         all.insert(all.end(), part.begin(), part.end());
-    insert_storage_retention_keys(all);
+    insert_after_section(all, "storage", storage_retention_keys());
+    insert_after_section(all, "motion", motion_arrival_keys());
     return all;
 }
 
@@ -375,26 +377,6 @@ const CameraKey* find_camera_key(std::string_view key) {
     auto it =
         std::find_if(keys.begin(), keys.end(), [&](const CameraKey& k) { return k.key == key; });
     return it == keys.end() ? nullptr : &*it;
-}
-
-std::vector<std::string> section_names() {
-    std::vector<std::string> names;
-    for (const auto& k : global_keys())
-        if (std::find(names.begin(), names.end(), k.section) == names.end())
-            names.push_back(k.section);
-    return names;
-}
-
-std::vector<std::string> key_names(std::string_view section) {
-    std::vector<std::string> names;
-    if (section.starts_with(kCameraPrefix)) {
-        for (const auto& k : camera_keys())
-            names.push_back(k.key);
-    } else {
-        for (const auto& k : global_keys())
-            if (k.section == section) names.push_back(k.key);
-    }
-    return names;
 }
 
 }  // namespace fg::config

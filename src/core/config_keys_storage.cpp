@@ -27,11 +27,11 @@ std::vector<GlobalKey> storage_retention_keys() {
     };
 }
 
-void insert_storage_retention_keys(std::vector<GlobalKey>& all) {
-    const auto last = std::find_if(all.rbegin(), all.rend(), [](const GlobalKey& k) {
-                          return k.section == "storage";
+void insert_after_section(std::vector<GlobalKey>& all, std::string_view section,
+                          const std::vector<GlobalKey>& keys) {
+    const auto last = std::find_if(all.rbegin(), all.rend(), [&](const GlobalKey& k) {
+                          return k.section == section;
                       }).base();
-    const auto keys = storage_retention_keys();
     all.insert(last, keys.begin(), keys.end());
 }
 

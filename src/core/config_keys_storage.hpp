@@ -2,6 +2,7 @@
 // [storage] retention keys (issue 10): max_total_mb, min_free_mb, max_age_days.
 // Kept apart from config_keys.cpp so each area adds its keys in its own file.
 
+#include <string_view>
 #include <vector>
 
 #include "core/config_keys.hpp"
@@ -10,8 +11,9 @@ namespace fg::config {
 
 std::vector<GlobalKey> storage_retention_keys();
 
-/// Inserts them after the last [storage] key of `all`, so --help and the docs list the
-/// section once.
-void insert_storage_retention_keys(std::vector<GlobalKey>& all);
+/// Inserts `keys` after the last key of `section` in `all`, so --help and the docs list
+/// each section once (used by every area's own key file).
+void insert_after_section(std::vector<GlobalKey>& all, std::string_view section,
+                          const std::vector<GlobalKey>& keys);
 
 }  // namespace fg::config

@@ -34,6 +34,7 @@ std::vector<Row> tower_serial_motion_capture_rows() {
         FG_ROW(serial, reopen_max_s, serial.reopen_max_s, Restart),
         FG_ROW(motion, stationary_is_moving, motion.stationary_is_moving, Live),
         FG_ROW(motion, heading_tolerance_deg, motion.heading_tolerance_deg, Live),
+        FG_ROW(motion, arrival_tolerance_deg, motion.arrival_tolerance_deg, Live),
         FG_ROW(motion, stable_samples, motion.stable_samples, Live),
         FG_ROW(motion, stop_delay_ms, motion.stop_delay_ms, Live),
         FG_ROW(motion, stop_timeout_s, motion.stop_timeout_s, Live),

@@ -11,9 +11,11 @@ std::string describe_mode(ControlMode mode, const std::optional<double>& target)
 }
 
 std::string stop_timeout_reason(Millis timeout, bool no_samples,
-                                const std::optional<MotorTelemetry>& last) {
-    std::string r = "stop timeout: gimbal not stationary " + std::to_string(timeout.count()) +
-                    " ms after the stop request";
+                                const std::optional<MotorTelemetry>& last,
+                                const std::optional<double>& commanded) {
+    std::string r = "stop timeout: gimbal not stationary ";
+    if (commanded) r += "at the commanded " + format_deg(*commanded) + " deg ";
+    r += std::to_string(timeout.count()) + " ms after the stop request";
     if (no_samples || !last) {
         r += " (no telemetry since the stop request";
         if (last) r += "; last heading " + format_deg(last->hdg) + " deg";

@@ -35,6 +35,9 @@ CycleSettings validated_cycle_settings(CycleSettings s) {
     require(std::isfinite(s.heading_tolerance_deg) && s.heading_tolerance_deg >= 0.0 &&
                 s.heading_tolerance_deg < 180.0,
             "heading_tolerance_deg must be in [0, 180)");
+    require(std::isfinite(s.arrival_tolerance_deg) && s.arrival_tolerance_deg > 0.0 &&
+                s.arrival_tolerance_deg <= 180.0,
+            "arrival_tolerance_deg must be in (0, 180]");
     require(s.stable_samples >= 1, "stable_samples must be >= 1");
     s.stop_delay = std::max(s.stop_delay, kMinStopDelay);
     require(s.stop_timeout > s.stop_delay,

@@ -25,6 +25,7 @@ struct CycleSettings {
     Millis trigger_spacing{400};
     int stationary_is_moving = 1;
     double heading_tolerance_deg = 0.2;
+    double arrival_tolerance_deg = 1.0;  ///< a kd leg rests this close to its heading
     int stable_samples = 3;
     Millis stop_delay{100};  ///< never trigger sooner after the stop request; min 100
     Millis stop_timeout{30000};

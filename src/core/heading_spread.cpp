@@ -28,6 +28,10 @@ double circular_spread_deg(const std::deque<double>& headings) {
     return hi - lo;
 }
 
+double circular_distance_deg(double a, double b) {
+    return std::abs(signed_offset_deg(a, b));
+}
+
 std::string format_deg(double deg) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", deg);

@@ -12,6 +12,9 @@ namespace fg {
 /// 180 degrees, so "spread <= tolerance" is exact for any sane tolerance. 0 when empty.
 double circular_spread_deg(const std::deque<double>& headings);
 
+/// The smaller angle between two headings, in [0, 180] degrees (359.9 and 0.1: 0.2).
+double circular_distance_deg(double a, double b);
+
 /// "123.40": a heading for log lines and reasons.
 std::string format_deg(double deg);
 

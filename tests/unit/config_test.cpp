@@ -97,6 +97,7 @@ const std::vector<BadValue> kBadValues = {
     {"serial", "reopen_max_s", "0.05"},
     {"motion", "stationary_is_moving", "2"},
     {"motion", "heading_tolerance_deg", "10.5"},
+    {"motion", "arrival_tolerance_deg", "0"},
     {"motion", "stable_samples", "0"},
     {"motion", "stop_delay_ms", "99"},
     {"motion", "stop_timeout_s", "0.4"},
