@@ -7,8 +7,8 @@
 namespace fg {
 
 // Invariant: the in-flight entries are a prefix of entries_ (take_next takes
-// the first queued entry, retry moves its entry to the front of the queued
-// part). So the in-flight count is a binary search, not a scan of a backlog
+// the first queued entry, retry moves its entry into the queued part, before
+// every newer entry). So the in-flight count is a binary search, not a scan of a backlog
 // that can hold a million messages.
 
 namespace {
@@ -114,7 +114,11 @@ void Outbox::retry(std::uint64_t seq) {
     Entry entry = std::move(*it);
     entry.in_flight = false;
     entries_.erase(it);
-    entries_.insert(first_queued(entries_), std::move(entry));
+    // Before every newer queued entry, after older ones retried before it: failures of
+    // several in-flight messages reported oldest first must not reverse them.
+    const auto newer = std::find_if(first_queued(entries_), entries_.end(),
+                                    [&](const Entry& e) { return e.msg.seq > entry.msg.seq; });
+    entries_.insert(newer, std::move(entry));
 }
 
 void Outbox::connection_lost() {

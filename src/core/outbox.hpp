@@ -41,7 +41,8 @@ class Outbox {
     std::optional<OutboxMessage> take_next();
     /// The broker acknowledged seq: forget it. Unknown seq is ignored (returns false).
     bool acknowledge(std::uint64_t seq);
-    /// Publishing seq failed: it goes back in front, to be sent again.
+    /// Publishing seq failed: it goes back before every newer queued message, to be sent
+    /// again (several failures keep their push order, whatever order they are reported in).
     void retry(std::uint64_t seq);
     /// The connection was lost: everything in flight is to be sent again.
     void connection_lost();

@@ -105,6 +105,22 @@ TEST(Outbox, RetryPutsMessageBeforeQueuedOnes) {
     EXPECT_EQ(take_all(box), (Payloads{"b"}));
 }
 
+TEST(Outbox, SeveralFailedMessagesAreResentInPushOrderWhicheverFailedFirst) {
+    Outbox box(10, 3);
+    const auto s1 = box.push("t", "a");
+    const auto s2 = box.push("t", "b");
+    const auto s3 = box.push("t", "c");
+    box.push("t", "d");
+    EXPECT_EQ(take_all(box), (Payloads{"a", "b", "c"}));
+    box.retry(s1);  // the link reports its failures oldest first ...
+    box.retry(s2);
+    EXPECT_EQ(take_all(box), (Payloads{"a", "b"}));
+    box.retry(s2);  // ... or newest first
+    box.retry(s1);
+    box.retry(s3);
+    EXPECT_EQ(take_all(box), (Payloads{"a", "b", "c"}));
+}
+
 TEST(Outbox, ConnectionLostAfterRetryKeepsPushOrder) {
     Outbox box(10, 3);
     box.push("t", "a");
