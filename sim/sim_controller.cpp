@@ -38,12 +38,13 @@ int dup_or_throw(int fd) {
 SimController::SimController(boost::asio::io_context& io, const Config::Sim& physics,
                              int stationary_is_moving, std::string link_path,
                              double start_heading_deg)
-    : pty_(std::move(link_path)),
+    : pty_(std::make_unique<Pty>(std::move(link_path))),
+      device_path_(pty_->device_path()),
       model_(physics, stationary_is_moving, start_heading_deg, Clock::now()),
       period_(telemetry_period(physics.telemetry_hz)),
       // The descriptor gets its own copy of the master fd: it closes what it owns, and
       // the Pty keeps the original for write_or_drop().
-      master_(io, dup_or_throw(pty_.master_fd())),
+      master_(io, dup_or_throw(pty_->master_fd())),
       tick_timer_(io),
       retry_timer_(io) {
     heading_.store(model_.heading(Clock::now()));
@@ -71,10 +72,12 @@ void SimController::stop() {
 
 void SimController::read_next() {
     // Runs on the io_context's thread, as do the completions below.
+    if (!pty_) return;  // unplugged: nothing to read until `unplug off`
     master_.async_read_some(
-        boost::asio::buffer(buf_), [this, alive = std::weak_ptr<int>(alive_)](
+        boost::asio::buffer(buf_), [this, alive = std::weak_ptr<int>(alive_), gen = generation_](
                                        const boost::system::error_code& ec, std::size_t n) {
-            if (alive.expired() || ec == boost::asio::error::operation_aborted || !running_) {
+            if (alive.expired() || ec == boost::asio::error::operation_aborted || !running_ ||
+                gen != generation_) {
                 return;
             }
             if (!ec) {
@@ -85,8 +88,8 @@ void SimController::read_next() {
             // The simulator holds the slave open, so this is unexpected: log and retry.
             spdlog::warn("sim: reading the pty master failed: {}; retrying", ec.message());
             retry_timer_.expires_after(kReadRetry);
-            retry_timer_.async_wait([this, alive](const boost::system::error_code& wec) {
-                if (!alive.expired() && !wec && running_) read_next();
+            retry_timer_.async_wait([this, alive, gen](const boost::system::error_code& wec) {
+                if (!alive.expired() && !wec && running_ && gen == generation_) read_next();
             });
         });
 }
@@ -105,7 +108,36 @@ void SimController::on_read(std::size_t n) {
 std::optional<std::string> SimController::control(std::string_view line) {
     SimFaults faults = model_.faults();
     if (auto error = apply_fault_line(line, faults)) return error;
+    if (faults.unplugged != unplugged()) {
+        if (auto error = set_unplugged(faults.unplugged)) return error;
+    }
     model_.set_faults(faults, Clock::now());
+    return std::nullopt;
+}
+
+std::optional<std::string> SimController::set_unplugged(bool unplug) {
+    if (!unplug) {
+        try {
+            pty_ = std::make_unique<Pty>(device_path_);
+            master_.assign(dup_or_throw(pty_->master_fd()));
+        } catch (const std::system_error& e) {
+            pty_.reset();
+            return std::string("sim control 'unplug off': cannot re-create the pty: ") + e.what();
+        }
+        splitter_ = LineSplitter{};  // a new device: no half line from the old one
+        if (running_) read_next();
+        return std::nullopt;
+    }
+    if (pty_->link_path().empty())
+        return std::string(
+            "sim control 'unplug on' refused: the pty has no link path (--link, [sim] link), "
+            "so a re-created one could not be found at the same path");
+    ++generation_;
+    boost::system::error_code ignored;
+    master_.close(ignored);  // completes a pending read with operation_aborted
+    // Closing the master (and the Pty's own slave) makes the kernel hang up the client's
+    // descriptor and remove /dev/pts/N; the Pty removes its link.
+    pty_.reset();
     return std::nullopt;
 }
 
@@ -135,12 +167,12 @@ void SimController::tick() {
     const auto now = Clock::now();
     model_.advance(now);
     heading_.store(model_.heading(now), std::memory_order_relaxed);
-    if (model_.faults().silent) return;  // injected: the controller went quiet
+    if (model_.faults().silent || !pty_) return;  // injected: quiet, or no device at all
     const bool bare = ++ticks_ % kBareNewlineEvery == 0;
     const std::string line = model_.faults().garbled
                                  ? garbled_line(ticks_)
                                  : format_telemetry(model_.telemetry(now)) + (bare ? "\n" : "\r\n");
-    const std::size_t written = pty_.write_or_drop(line);
+    const std::size_t written = pty_->write_or_drop(line);
     if (written == line.size()) {
         sent_.fetch_add(1);
     } else {

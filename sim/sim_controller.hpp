@@ -8,6 +8,10 @@
 // Threads: everything (reads, the telemetry timer, the on_command callback, start, stop)
 // runs on the given io_context's thread. heading() and the counters may be read from any
 // thread (atomics): the simulated cameras read the heading there.
+// `unplug on` (control()) removes the serial device as a pulled USB cable does: the pty is
+// closed (the kernel removes its /dev/pts node and hangs up the client) and the link is
+// deleted; `unplug off` opens a new pty and places the link again at the same path. It
+// needs a link path (a re-created pty gets whatever /dev/pts number is free).
 // Destroy it on the io_context's thread or after the io_context stopped running.
 
 #include <array>
@@ -46,8 +50,11 @@ class SimController {
     /// Stops both; the pty stays open until destruction.
     void stop();
 
-    /// The path a client opens: the symlink if set, else /dev/pts/N.
-    const std::string& device_path() const { return pty_.device_path(); }
+    /// The path a client opens: the symlink if set, else /dev/pts/N (the same across
+    /// `unplug`, which needs the symlink).
+    const std::string& device_path() const { return device_path_; }
+    /// The pty is removed by `unplug on`.
+    bool unplugged() const { return !pty_; }
     /// The exact heading (settling included) as of the latest telemetry tick or command.
     double heading() const { return heading_.load(std::memory_order_relaxed); }
 
@@ -76,8 +83,11 @@ class SimController {
     void on_read(std::size_t n);
     void schedule_tick();
     void tick();
+    /// `unplug on|off`: close the pty (and its link) or open a new one at the same link.
+    std::optional<std::string> set_unplugged(bool unplugged);
 
-    Pty pty_;
+    std::unique_ptr<Pty> pty_;  ///< null while unplugged
+    std::string device_path_;
     MotorModel model_;
     Clock::duration period_;
     boost::asio::posix::stream_descriptor master_;
@@ -87,6 +97,7 @@ class SimController {
     std::array<char, 512> buf_{};
     Clock::time_point next_tick_{};
     std::uint64_t ticks_ = 0;
+    std::uint64_t generation_ = 0;  ///< bumped per pty: reads of a closed one are stale
     bool running_ = false;
     std::function<void(const std::string&)> on_command_;
     std::atomic<double> heading_{0.0};

@@ -25,7 +25,7 @@ std::optional<T> number(std::string_view v) {
 
 constexpr const char* kAllowed =
     "allowed: stall on|off, deviation on|off, xerr N, silence on|off, garble on|off, temp "
-    "C|off, clear";
+    "C|off, unplug on|off, clear";
 
 }  // namespace
 
@@ -51,13 +51,15 @@ std::optional<std::string> apply_fault_line(std::string_view raw, SimFaults& f) 
         f = SimFaults{};
         return std::nullopt;
     }
-    if (word == "stall" || word == "deviation" || word == "silence" || word == "garble") {
+    if (word == "stall" || word == "deviation" || word == "silence" || word == "garble" ||
+        word == "unplug") {
         const auto v = on_off(arg);
         if (!v) return bad + kAllowed;
         (word == "stall"       ? f.stall
          : word == "deviation" ? f.deviation
          : word == "silence"   ? f.silent
-                               : f.garbled) = *v;
+         : word == "garble"    ? f.garbled
+                               : f.unplugged) = *v;
         return std::nullopt;
     }
     if (word == "xerr") {

@@ -13,6 +13,9 @@
 // | garble on|off      | each telemetry line is replaced by kGarbledLineBytes bytes of  |
 // |                    |   noise before its terminator (as a wrong baud rate reads)     |
 // | temp C|off         | the temperature reads C degrees (off: the normal drift)        |
+// | unplug on|off      | the serial device is removed (pty closed, its /dev/pts node and |
+// |                    |   the link gone) and, on `off`, re-created at the same link    |
+// |                    |   (SimController acts on it; needs a link path)                |
 // | clear              | all of the above off                                           |
 //
 // Pure parsing; no state beyond the struct.
@@ -31,6 +34,7 @@ struct SimFaults {
     std::int64_t xerr_offset = 0;
     bool silent = false;
     bool garbled = false;
+    bool unplugged = false;  ///< not the motor's: SimController removes the device
     std::optional<double> temp_c;
 
     bool operator==(const SimFaults&) const = default;

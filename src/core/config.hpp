@@ -171,6 +171,7 @@ struct Config {
         double fov_deg = 40.0;             ///< [sim] fov_deg: horizontal field of view (1, 180], 40
         int frame_cache_mb = 256;  ///< [sim] frame_cache_mb: views drawn once [0, 65536], 256
         std::string control_fifo;  ///< [sim] control_fifo: fault-injection FIFO path, empty = none
+        std::string link;          ///< [sim] link: symlink to the --sim pty, empty = none
     } sim;
 
     std::vector<CameraConfig> cameras;  ///< [camera.NAME] sections, 0..4

@@ -12,6 +12,11 @@ std::vector<GlobalKey> sim_control_keys() {
              "with --sim: a FIFO made at this path whose lines inject the simulated "
              "controller's faults (stall on, garble on, ...); empty = none"},
             false, [](Config & c) -> auto& { return c.sim.control_fifo; }),
+        text_key<Config>(
+            {"sim", "link", "path",
+             "with --sim: the pty is opened through a symlink kept at this path, so "
+             "`unplug on|off` can re-create it at the same path; empty = /dev/pts/N"},
+            false, [](Config & c) -> auto& { return c.sim.link; }),
         int_key<Config>(
             {"sim", "frame_cache_mb", "MB", "views kept once drawn; 0 = draw each"}, 0, 65536,
             [](Config & c) -> auto& { return c.sim.frame_cache_mb; }),

@@ -177,10 +177,17 @@ const std::vector<BadValue> kBadValues = {
     {"storage", "min_free_mb", "100000001"},
     {"storage", "max_age_days", "36501"},
 };
-const std::set<std::string> kFreeText = {
-    "mqtt.client_id",        "mqtt.username",   "mqtt.password_file", "mqtt.ca_file",
-    "camera.NAME.device_id", "mqtt.outbox_dir", "mqtt.cert_file",     "mqtt.key_file",
-    "metrics.textfile",      "sim.control_fifo"};
+const std::set<std::string> kFreeText = {"mqtt.client_id",
+                                         "mqtt.username",
+                                         "mqtt.password_file",
+                                         "mqtt.ca_file",
+                                         "camera.NAME.device_id",
+                                         "mqtt.outbox_dir",
+                                         "mqtt.cert_file",
+                                         "mqtt.key_file",
+                                         "metrics.textfile",
+                                         "sim.control_fifo",
+                                         "sim.link"};
 
 TEST(Config, EveryKeyHasARangeCaseOrIsFreeText) {
     std::set<std::string> covered = kFreeText;
