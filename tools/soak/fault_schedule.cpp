@@ -8,7 +8,7 @@ namespace fg::soak {
 
 namespace {
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 13> kNames{{
+constexpr std::array<std::pair<FaultKind, std::string_view>, 14> kNames{{
     {FaultKind::SerialSilence, "serial_silence"},
     {FaultKind::SerialGarble, "serial_garble"},
     {FaultKind::SerialStall, "serial_stall"},
@@ -22,6 +22,7 @@ constexpr std::array<std::pair<FaultKind, std::string_view>, 13> kNames{{
     {FaultKind::CredentialsRevoked, "credentials_revoked"},
     {FaultKind::StorageReadOnly, "storage_readonly"},
     {FaultKind::RootDeleted, "root_deleted"},
+    {FaultKind::SerialRemoved, "serial_removed"},
 }};
 
 std::string allowed_names() {

@@ -32,6 +32,7 @@ enum class FaultKind {
     CredentialsRevoked,  ///< the tower's broker password changed + SIGHUP; restored after
     StorageReadOnly,     ///< a read-only view mounted over the image root; unmounted after
     RootDeleted,         ///< the image root deleted (at once; the daemon recreates it)
+    SerialRemoved,       ///< `unplug on` (pty and link gone) ... `unplug off` (re-created)
 };
 
 /// Every kind, in the enum's order.

@@ -28,6 +28,9 @@ struct FaultRecord {
     std::optional<double> to_event_s;
     std::optional<double> to_frame_s;
     std::optional<double> to_healthy_s;
+    /// What the daemon showed of the fault beyond recovering (serial_removed: the device
+    /// paths and the Status fields seen); empty for the kinds that record none.
+    std::string evidence;
 
     bool recovered() const { return to_frame_s && to_healthy_s; }
     /// The later of to_frame and to_healthy; nullopt until both happened.

@@ -7,9 +7,11 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <memory>
 
 #include "tests/support/process.hpp"
 #include "tools/soak/fault_evidence.hpp"
+#include "tools/soak/serial_evidence.hpp"
 #include "tools/soak/soak_parts.hpp"
 
 namespace fg::soak {
@@ -162,7 +164,68 @@ void SoakRun::root_deleted_fault(milliseconds hold) {
     parts_->gate.release();
 }
 
+namespace {
+
+std::string link_target(const fs::path& link) {
+    std::error_code ec;
+    const auto target = fs::read_symlink(link, ec);
+    return ec ? "(none: " + ec.message() + ")" : target.string();
+}
+
+bool link_gone(const fs::path& link) {
+    std::error_code ec;
+    return fs::symlink_status(link, ec).type() == fs::file_type::not_found;
+}
+
+}  // namespace
+
+// The serial device removed, as a pulled USB cable: `unplug on` closes the simulator's
+// pty (the kernel hangs up the daemon's descriptor and removes /dev/pts/N) and deletes
+// the link the daemon opens. Held for `hold` and until Status has shown the loss (the
+// error naming the device, capture held: serial_evidence.hpp); then `unplug off`
+// re-creates the pty at the same link, and the daemon must reopen it by itself
+// (check_aftermath: serial_reopens up, within 30 s).
+void SoakRun::serial_removed_fault(milliseconds hold) {
+    const fs::path link = parts_->serial_link();
+    const std::string before = link_target(link);
+    const std::int64_t reopens_before = serial_reopens(last_status_);
+    auto loss = std::make_shared<SerialLossEvidence>(link.string());
+    await_status([loss](const nlohmann::json& s) {
+        loss->on_status(s);
+        return loss->complete();
+    });
+    fifo("unplug on");
+    if (!wait_until([&] { return link_gone(link); }, 10s))
+        fail("serial_removed: " + link.string() + " still there 10 s after `unplug on`; log " +
+             parts_->tower.log_path().string());
+    wait(hold);
+    if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+        fail("serial_removed: no Status with serial_open false showing it (" + loss->summary() +
+             ") within 30 s; log " + parts_->tower.log_path().string());
+    fifo("unplug off");
+    if (!wait_until([&] { return fs::exists(link); }, 10s))
+        fail("serial_removed: " + link.string() + " not re-created 10 s after `unplug off`");
+    pending_evidence_ = "device " + before + " removed (link gone), re-created as " +
+                        link_target(link) + "; while gone: " + loss->summary() +
+                        "; serial_reopens before: " + std::to_string(reopens_before);
+    await_status([reopens_before](const nlohmann::json& s) {
+        return shows_serial_reopened(s, reopens_before);
+    });
+}
+
 void SoakRun::check_aftermath(const FaultRecord& done) {
+    if (done.kind == FaultKind::SerialRemoved) {
+        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+            fail(
+                "serial_removed: no Status with serial_open true and more serial_reopens "
+                "within 30 s of the re-creation; log " +
+                parts_->tower.log_path().string());
+        awaited_ = nullptr;
+        faults_.back().evidence = pending_evidence_ +
+                                  ", after: " + std::to_string(serial_reopens(last_status_)) +
+                                  " (the daemon reopened the same path)";
+        return;
+    }
     if (done.kind == FaultKind::CredentialsRevoked) {
         if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
             fail(
@@ -227,6 +290,9 @@ RecoveryWatch SoakRun::inject(const PlannedFault& f) {
             break;
         case FaultKind::RootDeleted:
             root_deleted_fault(f.hold);
+            break;
+        case FaultKind::SerialRemoved:
+            serial_removed_fault(f.hold);
             break;
     }
     return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now

@@ -96,7 +96,7 @@ std::string soak_usage() {
            "setup. Needs root (a private mount namespace for the tmpfs). Faults: "
            "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
            "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term,\n"
-           "credentials_revoked, storage_readonly, root_deleted.\n"
+           "credentials_revoked, storage_readonly, root_deleted, serial_removed.\n"
            "docs/reliability.md, Soak.\n";
 }
 

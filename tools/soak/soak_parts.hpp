@@ -2,6 +2,9 @@
 // fg-soak: the parts of one soak (SoakRun::Parts), shared by soak_run.cpp (the run, the
 // pump, the report) and soak_faults.cpp (the injections). Private to fg-soak.
 //
+// The serial device: the in-process simulator's pty behind the link <dir>/tty ([sim]
+// link), which the daemon opens, so serial_removed can take the pty away and re-create it
+// at the same path (`unplug on|off`).
 // The filesystem: a private tmpfs mounted at <dir>/disk; the image root is the folder
 // <dir>/disk/images on it, one level below the mount point, so the root_deleted fault can
 // take the root itself and the storage_readonly fault can mount its read-only view on
@@ -68,6 +71,9 @@ struct SoakRun::Parts {
         std::filesystem::create_directories(root);
     }
 
+    /// The daemon's serial device: the in-process simulator's link to its pty.
+    std::filesystem::path serial_link() const { return dir.path() / "tty"; }
+
     std::string ini(const SoakOptions& o) const {
         const std::filesystem::path pw = dir.path() / "tower.pw";
         fg::test::write_file(pw, std::string(kTowerPassword) + "\n");
@@ -78,6 +84,7 @@ struct SoakRun::Parts {
         c.set("mqtt", "username", kTower);
         c.set("mqtt", "password_file", pw.string());
         c.set("sim", "control_fifo", (dir.path() / "control").string());
+        c.set("sim", "link", serial_link().string());  // serial_removed re-creates it here
         return c.ini();
     }
 };

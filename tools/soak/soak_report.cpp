@@ -65,6 +65,14 @@ void fault_tables(std::ostringstream& out, const std::vector<FaultRecord>& fault
             << " | " << opt_s(f.to_frame_s) << " | " << opt_s(f.to_healthy_s) << " | "
             << opt_s(f.recovery_s()) << " |\n";
     }
+    bool any = false;
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+        if (faults[i].evidence.empty()) continue;
+        if (!any) out << "\n### What Status showed of the faults\n\n";
+        any = true;
+        out << "- " << i + 1 << " " << fault_name(faults[i].kind) << ": " << faults[i].evidence
+            << "\n";
+    }
 }
 
 void lifetime_table(std::ostringstream& out, const std::vector<Lifetime>& lives) {
@@ -142,7 +150,8 @@ Json to_json(const SoakReport& r) {
                           {"to_event_s", opt_json(f.to_event_s)},
                           {"to_frame_s", opt_json(f.to_frame_s)},
                           {"to_healthy_s", opt_json(f.to_healthy_s)},
-                          {"recovery_s", opt_json(f.recovery_s())}});
+                          {"recovery_s", opt_json(f.recovery_s())},
+                          {"evidence", f.evidence.empty() ? Json(nullptr) : Json(f.evidence)}});
     Json lives = Json::array();
     for (const auto& l : r.lifetimes)
         lives.push_back({{"start_s", l.start_s},

@@ -196,7 +196,8 @@ SoakReport SoakRun::report() {
         "Recovery: from the fault's clear (the serial line off, the camera on, the broker back and "
         "reachable, "
         "the ballast deleted, the daemon started again, the password restored, the read-only view "
-        "detached, the root deleted) to the later of the first CamEvent of a "
+        "detached, the root deleted, the serial device re-created) to the later of the first "
+        "CamEvent of a "
         "frame triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +
         std::to_string(opt_.recovery_timeout.count()) + " s fails the soak.";

@@ -48,6 +48,7 @@ class SoakRun {
     void credentials_fault(std::chrono::milliseconds hold);
     void read_only_fault(std::chrono::milliseconds hold);
     void root_deleted_fault(std::chrono::milliseconds hold);
+    void serial_removed_fault(std::chrono::milliseconds hold);
     /// After the recovery: what the fault must also have left behind (the refusal in
     /// Status, the journal and lock back in the recreated root); fails when missing.
     void check_aftermath(const FaultRecord& done);
@@ -72,6 +73,7 @@ class SoakRun {
     nlohmann::json last_status_;  ///< the latest live Status (null before the first)
     std::function<bool(const nlohmann::json&)> awaited_;
     bool awaited_seen_ = false;
+    std::string pending_evidence_;  ///< serial_removed: what it showed, for its record
     bool daemon_expected_ = false;
     bool broker_down_ = false;
     bool drained_ = false;  ///< a Status: paused, no frame queued, no CamEvent unacknowledged

@@ -1,0 +1,43 @@
+#include "tools/soak/serial_evidence.hpp"
+
+namespace fg::soak {
+
+namespace {
+
+std::optional<std::string> text_of(const nlohmann::json& status, const char* key) {
+    const auto v = status.find(key);
+    if (v == status.end() || !v->is_string() || v->get<std::string>().empty()) return std::nullopt;
+    return v->get<std::string>();
+}
+
+}  // namespace
+
+std::int64_t serial_reopens(const nlohmann::json& status) {
+    if (!status.is_object()) return 0;
+    const auto c = status.find("counters");
+    if (c == status.end() || !c->is_object()) return 0;
+    const auto n = c->find("serial_reopens");
+    return n != c->end() && n->is_number_integer() ? n->get<std::int64_t>() : 0;
+}
+
+bool shows_serial_reopened(const nlohmann::json& status, std::int64_t reopens_before) {
+    return status.is_object() && status.value("serial_open", false) == true &&
+           serial_reopens(status) > reopens_before;
+}
+
+void SerialLossEvidence::on_status(const nlohmann::json& status) {
+    if (!status.is_object() || status.value("serial_open", true) != false) return;
+    if (!error_) {
+        const auto e = text_of(status, "last_error");
+        if (e && e->find(device_) != std::string::npos) error_ = e;
+    }
+    if (!held_) held_ = text_of(status, "capture_held");
+}
+
+std::string SerialLossEvidence::summary() const {
+    return "last_error " +
+           (error_ ? "\"" + *error_ + "\"" : std::string("none naming ") + device_) +
+           "; capture_held " + (held_ ? "\"" + *held_ + "\"" : std::string("none"));
+}
+
+}  // namespace fg::soak
