@@ -208,7 +208,7 @@ SoakReport sample_report() {
     r.actual_s = 301.5;
     r.cameras = {"RGB", "NIR"};
     r.reconciliation = reconcile({"T01/RGB/1.jxl"}, {"T01/RGB/1.jxl"}, 0);
-    FaultRecord f{FaultKind::DaemonKill, 10.0, 11.0, 2.0, 2.5, 3.0};
+    FaultRecord f{FaultKind::DaemonKill, 10.0, 11.0, 2.0, 2.5, 3.0, {}};
     r.faults = {f};
     Lifetime l;
     l.cycles = 40;
