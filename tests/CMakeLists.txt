@@ -103,6 +103,8 @@ target_link_libraries(soak_logic_test PRIVATE fg_soak_logic)
 target_link_libraries(soak_fault_kinds_test PRIVATE fg_soak_logic)
 target_link_libraries(soak_storage_test PRIVATE fg_soak_storage)
 target_link_libraries(soak_serial_removed_test PRIVATE fg_soak_logic)
+target_link_libraries(soak_camera_killed_test PRIVATE fg_soak_logic)
+add_dependencies(soak_camera_killed_e2e_test fg-soak)
 add_dependencies(soak_serial_removed_e2e_test fg-soak)
 add_test(NAME e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent
          COMMAND fg-soak --duration 20s --seed 11 --gap 3-4 --hold 1-2

@@ -8,7 +8,7 @@ namespace fg::soak {
 
 namespace {
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 14> kNames{{
+constexpr std::array<std::pair<FaultKind, std::string_view>, 15> kNames{{
     {FaultKind::SerialSilence, "serial_silence"},
     {FaultKind::SerialGarble, "serial_garble"},
     {FaultKind::SerialStall, "serial_stall"},
@@ -23,6 +23,7 @@ constexpr std::array<std::pair<FaultKind, std::string_view>, 14> kNames{{
     {FaultKind::StorageReadOnly, "storage_readonly"},
     {FaultKind::RootDeleted, "root_deleted"},
     {FaultKind::SerialRemoved, "serial_removed"},
+    {FaultKind::CameraKilled, "camera_killed"},
 }};
 
 std::string allowed_names() {

@@ -33,6 +33,7 @@ enum class FaultKind {
     StorageReadOnly,     ///< a read-only view mounted over the image root; unmounted after
     RootDeleted,         ///< the image root deleted (at once; the daemon recreates it)
     SerialRemoved,       ///< `unplug on` (pty and link gone) ... `unplug off` (re-created)
+    CameraKilled,        ///< SIGKILL of the fake GigE camera while streaming; restarted
 };
 
 /// Every kind, in the enum's order.

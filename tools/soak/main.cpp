@@ -5,8 +5,10 @@
 #include <iostream>
 #include <random>
 
+#include "tests/support/net_namespace.hpp"
 #include "tests/support/private_tmpfs.hpp"
 #include "tools/soak/soak_options.hpp"
+#include "tools/soak/soak_parts.hpp"
 #include "tools/soak/soak_run.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +31,9 @@ int main(int argc, char** argv) {
     try {
         // Before any thread: unshare() moves only the calling thread.
         fg::test::enter_private_mount_namespace();
+        // Everything of the soak (mosquitto, the daemon, the fake GigE camera) on the
+        // loopback of a namespace of its own: no Aravis packet, no discovery leaves it.
+        fg::test::enter_private_netns({kGigeAddress});
         report = SoakRun(opt, seed).run();
     } catch (const std::exception& e) {
         std::cerr << "fg-soak: setup failed: " << e.what() << "\n";

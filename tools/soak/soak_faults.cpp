@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "tests/support/process.hpp"
+#include "tools/soak/camera_evidence.hpp"
 #include "tools/soak/fault_evidence.hpp"
 #include "tools/soak/serial_evidence.hpp"
 #include "tools/soak/soak_parts.hpp"
@@ -213,7 +214,49 @@ void SoakRun::serial_removed_fault(milliseconds hold) {
     });
 }
 
+// The GigE camera's process SIGKILLed while the tower streams from it (the fake answers
+// nothing from that instant: a pulled cable or a crashed camera). Held for `hold` and
+// until Status shows it offline; then started again at the same address, and the daemon
+// must reopen it by itself (check_aftermath: its reopens up, within 30 s).
+void SoakRun::camera_killed_fault(milliseconds hold) {
+    const std::string cam = kGigeCamera;
+    const std::int64_t reopens_before = camera_reopens(last_status_, cam);
+    auto why = std::make_shared<std::string>();
+    await_status([cam, why](const nlohmann::json& s) {
+        if (camera_online(s, cam) != false) return false;
+        *why = camera_state_reason(s, cam);
+        return true;
+    });
+    parts_->gige->kill();
+    wait(hold);
+    if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+        fail("camera_killed: no Status with cameras_online." + cam + " false within 30 s; log " +
+             parts_->tower.log_path().string());
+    try {
+        parts_->gige->start();
+    } catch (const std::exception& e) {
+        fail(std::string("camera_killed: the fake camera did not start again: ") + e.what());
+    }
+    pending_evidence_ = "while dead: cameras_online." + cam + " false, state_reason \"" + *why +
+                        "\"; reopens before: " + std::to_string(reopens_before);
+    await_status([cam, reopens_before](const nlohmann::json& s) {
+        return shows_camera_reopened(s, cam, reopens_before);
+    });
+}
+
 void SoakRun::check_aftermath(const FaultRecord& done) {
+    if (done.kind == FaultKind::CameraKilled) {
+        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+            fail(
+                "camera_killed: no Status with the camera online and more reopens within 30 s "
+                "of its restart; log " +
+                parts_->tower.log_path().string());
+        awaited_ = nullptr;
+        faults_.back().evidence = pending_evidence_ + ", after: " +
+                                  std::to_string(camera_reopens(last_status_, kGigeCamera)) +
+                                  " (the daemon reopened it)";
+        return;
+    }
     if (done.kind == FaultKind::SerialRemoved) {
         if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
             fail(
@@ -293,6 +336,9 @@ RecoveryWatch SoakRun::inject(const PlannedFault& f) {
             break;
         case FaultKind::SerialRemoved:
             serial_removed_fault(f.hold);
+            break;
+        case FaultKind::CameraKilled:
+            camera_killed_fault(f.hold);
             break;
     }
     return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now

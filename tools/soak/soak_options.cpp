@@ -1,5 +1,6 @@
 #include "tools/soak/soak_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
@@ -53,6 +54,11 @@ std::pair<Millis, Millis> parse_seconds_range(const std::string& flag, const std
     return {Millis(*a * 1000), Millis(*b * 1000)};
 }
 
+bool wants_gige(const SoakOptions& o) {
+    const auto& k = o.schedule.kinds;
+    return std::find(k.begin(), k.end(), FaultKind::CameraKilled) != k.end();
+}
+
 SoakOptions parse_soak_args(const std::vector<std::string>& args) {
     SoakOptions o;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -96,7 +102,8 @@ std::string soak_usage() {
            "setup. Needs root (a private mount namespace for the tmpfs). Faults: "
            "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
            "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term,\n"
-           "credentials_revoked, storage_readonly, root_deleted, serial_removed.\n"
+           "credentials_revoked, storage_readonly, root_deleted, serial_removed,\n"
+           "camera_killed (adds the GigE camera GIGE: arv-fake-gv-camera-0.8 on 127.0.0.2).\n"
            "docs/reliability.md, Soak.\n";
 }
 

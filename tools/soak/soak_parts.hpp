@@ -13,11 +13,17 @@
 // password in <dir>/tower.pw, the soak's subscriber as its own user, so the
 // credentials_revoked fault can refuse the tower and keep the subscriber.
 //
+// The GigE camera (camera_killed enabled): arv-fake-gv-camera-0.8 on 127.0.0.2, inside
+// the private network namespace fg-soak enters at start (main.cpp), so no Aravis packet
+// leaves it; the daemon opens it by address (no discovery).
+//
 // Threads: the driver's thread only.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "tests/support/fake_camera.hpp"
 #include "tests/support/mosquitto.hpp"
 #include "tests/support/private_tmpfs.hpp"
 #include "tests/support/process.hpp"
@@ -37,6 +43,8 @@ inline constexpr const char* kTowerPassword = "tower-pw";
 inline constexpr const char* kRevokedPassword = "changed-by-the-operator";
 inline constexpr const char* kStationUser = "fg-soak-station";
 inline constexpr const char* kStationPassword = "station-pw";
+inline constexpr const char* kGigeCamera = "GIGE";
+inline constexpr const char* kGigeAddress = "127.0.0.2";  // in fg-soak's network namespace
 inline constexpr int kKeepaliveS = 5;  // the smallest [mqtt] keepalive_s: a freeze is seen soonest
 
 /// The broker's password file with both logins; returns its path.
@@ -57,6 +65,7 @@ struct SoakRun::Parts {
     SoakTower tower;
     ImageLedger ledger;
     ReadOnlyView read_only{root};
+    std::optional<fg::test::FakeCamera> gige;  ///< with camera_killed only
 
     Parts(const SoakOptions& o, std::chrono::steady_clock::time_point epoch)
         : disk(dir.path() / "disk", o.tmpfs_mib << 20),
@@ -69,6 +78,11 @@ struct SoakRun::Parts {
           tower(dir.path(), ini(o)),
           ledger(disk.path(), root, kTower) {
         std::filesystem::create_directories(root);
+        if (wants_gige(o)) {
+            gige.emplace(kGigeAddress, "FG-SOAK-GIGE", fg::test::project_genicam(),
+                         dir.path() / "fake-gige.log");
+            gige->start();  // before the daemon, so its first open finds it
+        }
     }
 
     /// The daemon's serial device: the in-process simulator's link to its pty.
@@ -85,6 +99,12 @@ struct SoakRun::Parts {
         c.set("mqtt", "password_file", pw.string());
         c.set("sim", "control_fifo", (dir.path() / "control").string());
         c.set("sim", "link", serial_link().string());  // serial_removed re-creates it here
+        if (wants_gige(o)) {  // a 320 x 240 region of the fake's 2464 x 2056 sensor
+            const std::string s = std::string("camera.") + kGigeCamera;
+            c.set(s, "backend", "aravis").set(s, "device_id", kGigeAddress);
+            c.set(s, "pixel_format", "Mono8").set(s, "width", 320LL).set(s, "height", 240LL);
+            c.set(s, "packet_size", 8000LL).set(s, "reopen_max_s", 1LL);
+        }
         return c.ini();
     }
 };

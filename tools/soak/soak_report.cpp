@@ -116,6 +116,10 @@ std::string to_markdown(const SoakReport& r) {
     row("cameras", std::to_string(r.cameras.size()));
     row("cycles", std::to_string(r.cycles()));
     row("frames saved (files)", std::to_string(c.files));
+    std::string by_camera;
+    for (const auto& [cam, n] : r.files_by_camera)
+        by_camera += (by_camera.empty() ? "" : ", ") + cam + " " + std::to_string(n);
+    if (!by_camera.empty()) row("files by camera", by_camera);
     row("frames failed (counted by the daemon)", std::to_string(r.frames_failed()));
     row("CamEvents delivered (distinct ids)",
         std::to_string(c.events_unique) + " (" + std::to_string(c.events_received) + " received)");
@@ -172,6 +176,7 @@ Json to_json(const SoakReport& r) {
             {"cameras", r.cameras},
             {"cycles", r.cycles()},
             {"frames_saved", c.files},
+            {"files_by_camera", r.files_by_camera},
             {"frames_failed", r.frames_failed()},
             {"events_received", c.events_received},
             {"events_unique", c.events_unique},

@@ -3,6 +3,7 @@
 // docs/reliability.md) and JSON (for tools). Pure: everything is filled in by the driver.
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ struct SoakReport {
     double planned_s = 0.0;
     double actual_s = 0.0;
     std::vector<std::string> cameras;
+    std::map<std::string, std::size_t> files_by_camera;  ///< saved files, by their camera
     std::string rss_rule, fd_rule, recovery_rule;
     Reconciliation reconciliation;
     std::vector<FaultRecord> faults;

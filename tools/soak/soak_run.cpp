@@ -192,11 +192,13 @@ SoakReport SoakRun::report() {
     r.planned_s = static_cast<double>(opt_.duration.count());
     r.actual_s = now_s();
     r.cameras = camera_names(opt_.cameras);
+    if (parts_->gige) r.cameras.push_back(kGigeCamera);
     r.recovery_rule =
         "Recovery: from the fault's clear (the serial line off, the camera on, the broker back and "
         "reachable, "
         "the ballast deleted, the daemon started again, the password restored, the read-only view "
-        "detached, the root deleted, the serial device re-created) to the later of the first "
+        "detached, the root deleted, the serial device re-created, the GigE camera started again) "
+        "to the later of the first "
         "CamEvent of a "
         "frame triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +
@@ -221,6 +223,9 @@ SoakReport SoakRun::report() {
                                  std::to_string(l.start_s) + " s");
     }
     const auto& ledger = parts_->ledger;
+    for (const auto& id : ledger.ids())  // <tower>/<camera>/<ms>.jxl
+        if (const auto a = id.find('/'), b = id.find('/', a + 1); b != std::string::npos)
+            ++r.files_by_camera[id.substr(a + 1, b - a - 1)];
     r.reconciliation =
         reconcile(event_ids_, ledger.ids(), drops,
                   {ledger.pruned(), ledger.deleted_with_root(), unannounced_when_deleted_});

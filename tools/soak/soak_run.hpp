@@ -49,6 +49,7 @@ class SoakRun {
     void read_only_fault(std::chrono::milliseconds hold);
     void root_deleted_fault(std::chrono::milliseconds hold);
     void serial_removed_fault(std::chrono::milliseconds hold);
+    void camera_killed_fault(std::chrono::milliseconds hold);
     /// After the recovery: what the fault must also have left behind (the refusal in
     /// Status, the journal and lock back in the recreated root); fails when missing.
     void check_aftermath(const FaultRecord& done);
