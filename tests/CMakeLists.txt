@@ -23,7 +23,7 @@ target_compile_definitions(fg_test_support PUBLIC
 # the encoder pool, our threaded encoder and libjxl's, Paho's and Aravis's callbacks,
 # the simulated cameras, and every e2e test (the daemon's loop, a real process).
 set(FG_CONCURRENCY_TEST_PROGRAMS
-    serial_link_test homing_test sim_controller_test sim_camera_test encoder_pool_test
+    serial_link_test homing_test sim_controller_test sim_unplug_test sim_camera_test encoder_pool_test
     fast_lossless_test jxl_encoder_test mqtt_link_test)
 # Not under TSan: Aravis hands buffers to its stream and heartbeat threads through GLib's
 # GMutex/GCond/GAsyncQueue, which GLib builds on raw futexes TSan cannot see, so every
@@ -37,9 +37,13 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # clock_e2e_test: it starts the daemon under libfaketime (LD_PRELOAD libfaketimeMT), whose
 # pthread_cond_timedwait wrapper apparently hides the wait's unlock from TSan: Paho's waits
 # are reported as a "double lock" inside libpaho-mqtt3as (docs/development.md).
+# soak_*_e2e_test: fg-soak drives a whole tower for a short soak; like
+# e2e.Soak.ATwentySecondSoak... (a plain CTest, no concurrency label) it is a driver of the
+# daemon's e2e tests, which run under TSan themselves; soak_camera_killed_e2e_test also
+# has an Aravis camera (above).
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
     camera_faults_e2e_test clock_e2e_test
-    display_test)
+    display_test soak_serial_removed_e2e_test soak_camera_killed_e2e_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
@@ -48,7 +52,9 @@ set(FG_SERIAL_TESTS
     display_test:e2e.DisplayE2E.WindowShowsTheFramesOnXvfb
     console_e2e_test:e2e.ConsoleE2E.SessionOnATerminal
     delivery_e2e_test:e2e.Delivery.BrokerKilledAndRestartedLosesNoCamEvent
-    aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
+    aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill
+    soak_serial_removed_e2e_test:e2e.SoakSerialRemoved.ASerialDeviceRemovedAndRecreatedIsReopenedByTheDaemonAndLosesNoImage
+    soak_camera_killed_e2e_test:e2e.SoakCameraKilled.AGigeCameraKilledWhileStreamingIsReopenedByTheDaemonAndLosesNoImage)
 
 # In a sanitizer build every test is inside the fixture that clears the sanitizers' log
 # files before and fails if any report was written (tests/sanitizers/sanitizer_logs.cmake).

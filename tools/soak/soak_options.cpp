@@ -99,7 +99,7 @@ std::string soak_usage() {
            "Runs firegimbal --sim against a private mosquitto for --duration (90s, 5m, 2h),\n"
            "injecting faults from the seed (printed; --seed N repeats a soak), and writes\n"
            "report.md and report.json to --out. Exit 0: passed, 1: failed, 2: bad usage or\n"
-           "setup. Needs root (a private mount namespace for the tmpfs). Faults: "
+           "setup. Needs root (private mount and network namespaces). Faults: "
            "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
            "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term,\n"
            "credentials_revoked, storage_readonly, root_deleted, serial_removed,\n"
