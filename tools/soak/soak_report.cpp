@@ -65,6 +65,14 @@ void fault_tables(std::ostringstream& out, const std::vector<FaultRecord>& fault
             << " | " << opt_s(f.to_frame_s) << " | " << opt_s(f.to_healthy_s) << " | "
             << opt_s(f.recovery_s()) << " |\n";
     }
+    bool any = false;
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+        if (faults[i].evidence.empty()) continue;
+        if (!any) out << "\n### What Status showed of the faults\n\n";
+        any = true;
+        out << "- " << i + 1 << " " << fault_name(faults[i].kind) << ": " << faults[i].evidence
+            << "\n";
+    }
 }
 
 void lifetime_table(std::ostringstream& out, const std::vector<Lifetime>& lives) {
@@ -108,6 +116,10 @@ std::string to_markdown(const SoakReport& r) {
     row("cameras", std::to_string(r.cameras.size()));
     row("cycles", std::to_string(r.cycles()));
     row("frames saved (files)", std::to_string(c.files));
+    std::string by_camera;
+    for (const auto& [cam, n] : r.files_by_camera)
+        by_camera += (by_camera.empty() ? "" : ", ") + cam + " " + std::to_string(n);
+    if (!by_camera.empty()) row("files by camera", by_camera);
     row("frames failed (counted by the daemon)", std::to_string(r.frames_failed()));
     row("CamEvents delivered (distinct ids)",
         std::to_string(c.events_unique) + " (" + std::to_string(c.events_received) + " received)");
@@ -142,7 +154,8 @@ Json to_json(const SoakReport& r) {
                           {"to_event_s", opt_json(f.to_event_s)},
                           {"to_frame_s", opt_json(f.to_frame_s)},
                           {"to_healthy_s", opt_json(f.to_healthy_s)},
-                          {"recovery_s", opt_json(f.recovery_s())}});
+                          {"recovery_s", opt_json(f.recovery_s())},
+                          {"evidence", f.evidence.empty() ? Json(nullptr) : Json(f.evidence)}});
     Json lives = Json::array();
     for (const auto& l : r.lifetimes)
         lives.push_back({{"start_s", l.start_s},
@@ -163,6 +176,7 @@ Json to_json(const SoakReport& r) {
             {"cameras", r.cameras},
             {"cycles", r.cycles()},
             {"frames_saved", c.files},
+            {"files_by_camera", r.files_by_camera},
             {"frames_failed", r.frames_failed()},
             {"events_received", c.events_received},
             {"events_unique", c.events_unique},
