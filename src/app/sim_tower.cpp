@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/component_settings.hpp"
+#include "io/thread_name.hpp"
 #include "sim/control_fifo.hpp"
 #include "sim/sim_controller.hpp"
 
@@ -31,6 +32,7 @@ SimTower::SimTower(const Config& config)
     }
     controller_->start();
     thread_ = std::jthread([this] {
+        name_this_thread("fg-sim-gimbal");
         auto guard = boost::asio::make_work_guard(io_);
         io_.run();
     });

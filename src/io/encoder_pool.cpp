@@ -17,6 +17,7 @@
 
 #include "core/frame_queue.hpp"
 #include "io/atomic_writer.hpp"
+#include "io/thread_name.hpp"
 
 namespace fg {
 namespace {
@@ -184,8 +185,11 @@ EncoderPool::EncoderPool(EncoderPoolSettings settings, Handlers handlers)
     for (int i = 0; i < impl.settings.workers; ++i) {
         impl.encoders.push_back(std::make_unique<JxlFrameEncoder>());
     }
-    for (auto& encoder : impl.encoders) {
-        impl.workers.emplace_back([&impl, enc = encoder.get()] { impl.run_worker(*enc); });
+    for (std::size_t i = 0; i < impl.encoders.size(); ++i) {
+        impl.workers.emplace_back([&impl, i, enc = impl.encoders[i].get()] {
+            name_this_thread("fg-encode-" + std::to_string(i));
+            impl.run_worker(*enc);
+        });
     }
 }
 

@@ -14,6 +14,7 @@
 #include "core/unannounced_files.hpp"  // saved_file_timestamp
 #include "io/posix_file.hpp"           // errno_text
 #include "io/storage_space.hpp"
+#include "io/thread_name.hpp"
 #include "io/wall_clock.hpp"
 
 namespace fg {
@@ -140,7 +141,10 @@ StorageRetention::StorageRetention(fs::path root, RetentionLimits limits,
         }
     }
     Impl& impl = *impl_;
-    impl.thread = std::jthread([&impl](std::stop_token stop) { impl.run(stop); });
+    impl.thread = std::jthread([&impl](std::stop_token stop) {
+        name_this_thread("fg-retention");
+        impl.run(stop);
+    });
 }
 
 StorageRetention::~StorageRetention() {

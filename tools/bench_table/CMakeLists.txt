@@ -2,7 +2,8 @@
 # tests/CMakeLists.txt because it runs the daemon with the test support code (mosquitto,
 # processes, the INI builder); not installed. fg_bench_table_logic: the pure table, which
 # tests/unit/bench_figures_test.cpp links.
-add_library(fg_bench_table_logic STATIC bench_figures.cpp bench_report.cpp bench_report_host.cpp)
+add_library(fg_bench_table_logic STATIC bench_figures.cpp bench_report.cpp bench_report_host.cpp
+            bench_details.cpp)
 target_include_directories(fg_bench_table_logic PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_bench_table_logic PUBLIC fg_soak_logic fg_io nlohmann_json::nlohmann_json)
 

@@ -91,6 +91,11 @@ std::string render_markdown(const Table& t) {
         << load_text(m.load_start) << " at the start, " << load_text(m.load_end) << " at the end; "
         << m.date_utc << "; git " << m.git_revision << "; mode " << m.mode << "; default encoder `"
         << m.encoder << "`.\n";
+    if (!t.details.empty()) {
+        out << "\nWhere the daemon's time went (the same run):\n\n";
+        for (const auto& d : t.details)
+            out << "- " << d << "\n";
+    }
     return out.str();
 }
 
@@ -101,6 +106,7 @@ nlohmann::json to_json(const Table& t) {
         {"nproc", m.nproc},       {"cpu_model", m.cpu_model}, {"load_start", m.load_start},
         {"load_end", m.load_end}, {"date_utc", m.date_utc},   {"git_revision", m.git_revision},
         {"mode", m.mode},         {"encoder", m.encoder}};
+    j["details"] = t.details;
     j["figures"] = nlohmann::json::array();
     for (const Figure& f : t.figures) {
         j["figures"].push_back({{"key", f.key},

@@ -40,6 +40,9 @@ struct Machine {
 struct Table {
     Machine machine;
     std::vector<Figure> figures;
+    /// Where the daemon's time went in the same run (cycle spacing, CPU by thread): what
+    /// names the bottleneck behind the figures; a bullet list after the table.
+    std::vector<std::string> details;
 };
 
 /// A figure whose goal is value >= goal (or <= when at_most).

@@ -37,6 +37,8 @@ struct RunResults {
 };
 
 std::vector<Figure> figures(const RunResults& r);
+/// Table::details: the throughput run's cycle spacing and CPU (bench_details.cpp).
+std::vector<std::string> details(const RunResults& r);
 
 /// The figures of bench_report_host.cpp: idle CPU, memory, growth, start-up.
 Figure idle_figure(const RunResults& r);

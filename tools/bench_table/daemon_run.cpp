@@ -157,6 +157,11 @@ ThroughputSession::ThroughputSession(std::uint32_t width, std::uint32_t height, 
     : tower_(std::make_unique<Tower>(dir)), width_(width), height_(height) {
     auto c = tower_->config(width, height);
     c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
+    // Issue 12's run: back to back, no settle frames, and no spacing between triggers (the
+    // tests' tower spaces them 50 ms apart; with settle_frames 0 there is one trigger per
+    // cycle, so it is said here rather than relied on).
+    c.set("capture", "interval_s", 0LL).set("capture", "settle_frames", 0LL);
+    c.set("capture", "trigger_spacing_ms", 0LL);
     tower_->start(c, true);
     if (!fg::test::wait_event(
             tower_->probe, [](const Json&) { return true; }, 60s))
@@ -178,8 +183,17 @@ void ThroughputSession::window(double warmup_s, double measure_s) {
     sample_rss(t, warmup_s, r_.rss_mib);
     const Json s0 = t.status();
     const std::int64_t from_us = unix_now_us();
+    const auto cpu0 = cpu_seconds(t.process.pid());
+    const auto threads0 = thread_cpu_seconds(t.process.pid());
     sample_rss(t, measure_s, r_.rss_mib);
     windows_.emplace_back(from_us, unix_now_us());
+    const auto cpu1 = cpu_seconds(t.process.pid());
+    if (!cpu0 || !cpu1) t.fail("cannot read the daemon's /proc/<pid>/stat");
+    r_.cpu_s += *cpu1 - *cpu0;
+    for (const auto& [name, seconds] : thread_cpu_seconds(t.process.pid())) {
+        const auto before = threads0.find(name);
+        r_.thread_cpu_s[name] += seconds - (before == threads0.end() ? 0.0 : before->second);
+    }
     r_.queued_mib_max = std::max(r_.queued_mib_max, queued_mib_max(t.probe, width_, height_));
     const Json s1 = t.status();
     const double seconds = s1.at("uptime_s").get<double>() - s0.at("uptime_s").get<double>();
@@ -208,9 +222,16 @@ void ThroughputSession::pause() {
 
 ThroughputResult ThroughputSession::finish() {
     tower_->stop();
-    for (const auto& [from_us, to_us] : windows_)
-        for (const auto& rec : timings(tower_->log(), from_us, to_us))
-            r_.overhead_ms.push_back(rec.overhead_ms);
+    for (const auto& [from_us, to_us] : windows_) {
+        const auto recs = timings(tower_->log(), from_us, to_us);
+        for (std::size_t i = 0; i < recs.size(); ++i) {
+            r_.overhead_ms.push_back(recs[i].overhead_ms);
+            if (i > 0 && recs[i].cycle == recs[i - 1].cycle + 1)
+                r_.cycle_period_ms.push_back(
+                    static_cast<double>(recs[i].trigger_unix_us - recs[i - 1].trigger_unix_us) /
+                    1e3);
+        }
+    }
     return r_;
 }
 

@@ -2,10 +2,11 @@
 // fg-bench-table: the real daemon (`build/bin/firegimbal`) against a private mosquitto on a
 // free 127.0.0.1 port (tests/support), as a ground station sees it.
 //
-// ThroughputSession: `--sim`, the four tower cameras, interval 0, no settle frames, the gimbal
-// pointed and held still: start-up (spawn -> first CamEvent), frames saved per second and
-// dropped (Status counters over the measured window), RSS every second, the queued frames,
-// and each cycle's overhead (the daemon's "cycle N timing" debug line, core/cycle_timing).
+// ThroughputSession: `--sim`, the four tower cameras, interval 0, no settle frames, triggers
+// not spaced (trigger_spacing_ms 0), the gimbal pointed and held still: start-up (spawn -> first
+// CamEvent), frames saved per second and dropped (Status counters over the measured window), RSS
+// every second, the queued frames, each cycle's overhead and the cycles' spacing (the daemon's
+// "cycle N timing" debug line, core/cycle_timing), and the daemon's CPU by thread over the windows.
 //
 // run_reaction: no `--sim` motor: the harness is the motor controller (pty_controller), the
 // cameras `backend = sim`; reaction latency (line written -> trigger issued), then the paused
@@ -15,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,12 +40,15 @@ struct ThroughputResult {
     std::vector<double> window_fps;  ///< each window's
     std::uint64_t saved = 0;         ///< in the windows
     std::uint64_t dropped = 0;
-    std::uint64_t dropped_total = 0;    ///< since start, warm-up included
-    std::uint64_t backlog_waits = 0;    ///< in the window
-    double seconds = 0.0;               ///< the window, by the daemon's uptime_s
-    std::vector<double> overhead_ms;    ///< cycles triggered in the window
-    std::vector<soak::Sample> rss_mib;  ///< t = seconds since spawn
-    double queued_mib_max = 0.0;        ///< largest sum of queued frames' bytes seen in Status
+    std::uint64_t dropped_total = 0;      ///< since start, warm-up included
+    std::uint64_t backlog_waits = 0;      ///< in the window
+    double seconds = 0.0;                 ///< the window, by the daemon's uptime_s
+    std::vector<double> overhead_ms;      ///< cycles triggered in the window
+    std::vector<soak::Sample> rss_mib;    ///< t = seconds since spawn
+    double queued_mib_max = 0.0;          ///< largest sum of queued frames' bytes seen in Status
+    std::vector<double> cycle_period_ms;  ///< trigger to the next cycle's trigger, in the windows
+    double cpu_s = 0.0;                   ///< the daemon's utime + stime over the windows
+    std::map<std::string, double> thread_cpu_s;  ///< the same by thread name
 };
 
 struct Tower;

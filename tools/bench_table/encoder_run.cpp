@@ -1,5 +1,7 @@
 #include "tools/bench_table/encoder_run.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -12,6 +14,7 @@
 #include "core/config.hpp"
 #include "io/encoder_pool.hpp"
 #include "sim/scene_renderer.hpp"
+#include "tools/bench_table/machine_info.hpp"
 
 namespace fg::bench {
 
@@ -120,14 +123,20 @@ PoolRun run_pool(const std::vector<CameraFrame>& frames, int workers, double war
     std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
     const auto t0 = SteadyClock::now();
     const std::uint64_t saved0 = pool.frames_saved();
+    const double cpu0 = cpu_seconds(::getpid()).value_or(0.0);
     std::this_thread::sleep_for(std::chrono::duration<double>(measure_s));
     const std::uint64_t saved1 = pool.frames_saved();
+    const double cpu1 = cpu_seconds(::getpid()).value_or(0.0);
     const double seconds = std::chrono::duration<double>(SteadyClock::now() - t0).count();
     feeding.request_stop();
     feeding.join();
     pool.shutdown();
-    PoolRun r{workers, static_cast<double>(saved1 - saved0) / seconds, saved1 - saved0, seconds,
-              pool.frames_failed()};
+    PoolRun r{workers,
+              static_cast<double>(saved1 - saved0) / seconds,
+              saved1 - saved0,
+              seconds,
+              pool.frames_failed(),
+              cpu1 - cpu0};
     std::error_code ec;
     fs::remove_all(root, ec);
     if (r.failed > 0)

@@ -41,6 +41,7 @@ struct PoolRun {
     std::uint64_t frames = 0;  ///< saved in the measured window
     double seconds = 0.0;      ///< the measured window
     std::uint64_t failed = 0;
+    double cpu_s = 0.0;  ///< this process's utime + stime over the measured window
 };
 
 /// Keeps every camera's queue at two frames (a copy of its frame each, as the daemon's sim

@@ -52,8 +52,10 @@ std::string utc_now() {
     return buf;
 }
 
-std::optional<double> cpu_seconds(int pid) {
-    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+namespace {
+
+std::optional<double> stat_cpu_seconds(const std::filesystem::path& stat) {
+    std::ifstream in(stat);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     // The command name (field 2) may hold blanks: count fields after its closing paren.
     const auto paren = text.rfind(')');
@@ -66,6 +68,25 @@ std::optional<double> cpu_seconds(int pid) {
     double stime = 0.0;
     if (!(fields >> utime >> stime)) return std::nullopt;
     return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+}  // namespace
+
+std::optional<double> cpu_seconds(int pid) {
+    return stat_cpu_seconds("/proc/" + std::to_string(pid) + "/stat");
+}
+
+std::map<std::string, double> thread_cpu_seconds(int pid) {
+    std::map<std::string, double> out;
+    std::error_code ec;
+    const std::filesystem::path tasks = "/proc/" + std::to_string(pid) + "/task";
+    for (auto it = std::filesystem::directory_iterator(tasks, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+        std::string name;
+        std::getline(std::ifstream(it->path() / "comm"), name);
+        if (const auto s = stat_cpu_seconds(it->path() / "stat")) out[name] += *s;
+    }
+    return out;
 }
 
 std::optional<double> own_peak_rss_mib() {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,9 @@ std::string git_revision(const std::filesystem::path& source_dir);
 std::string utc_now();
 /// utime + stime of `pid` in seconds (/proc/<pid>/stat); nullopt when unreadable.
 std::optional<double> cpu_seconds(int pid);
+/// utime + stime of each thread of `pid` in seconds, summed by thread name
+/// (/proc/<pid>/task/*/comm and stat); empty when unreadable.
+std::map<std::string, double> thread_cpu_seconds(int pid);
 /// VmHWM (the peak RSS) of this process in MiB.
 std::optional<double> own_peak_rss_mib();
 /// Clears this process's VmHWM to its current RSS (/proc/self/clear_refs 5).

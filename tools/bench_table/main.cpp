@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
         fs::remove_all(work);
         t.machine.load_end = load_average();
         t.figures = figures(r);
+        t.details = details(r);
         write_table(t, out);
         return 0;
     } catch (const std::exception& e) {

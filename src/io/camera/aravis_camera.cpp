@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "io/camera/aravis_session.hpp"
+#include "io/thread_name.hpp"
 
 namespace fg {
 
@@ -107,6 +108,7 @@ bool AravisCamera::wait_backoff(std::stop_token& stop, milliseconds delay) {
 // Camera thread: open, serve, and reopen with backoff until stopped. Nothing escapes
 // it: any exception marks the camera offline and is retried like a failed open.
 void AravisCamera::run(std::stop_token stop) {
+    name_this_thread("fg-cam-" + config_.name);
     milliseconds backoff = kFirstBackoff;
     const milliseconds cap = ms_from_seconds(config_.reopen_max_s);
     bool was_open = false;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/thread_name.hpp"
+
 namespace fg {
 namespace {
 
@@ -74,6 +76,7 @@ SimCamera::Stats SimCamera::stats() const {
 
 // Camera thread.
 void SimCamera::run(std::stop_token stop) {
+    name_this_thread("fg-cam-" + settings_.name);
     if (handlers_.on_state) handlers_.on_state(true, "");
     bool powered = true;
     const auto power_now = [&] { return !settings_.power || settings_.power->on(settings_.name); };
