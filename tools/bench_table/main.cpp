@@ -3,18 +3,24 @@
 // harness as its motor controller, and the growth encodes; writes bench-table.md and
 // bench-table.json into --out and prints the Markdown.
 //
-//   fg-bench-table --out build/bench [--quick]
+//   fg-bench-table --out build/bench [--quick] [--size WxH]
+//
+// --size: every camera's frame in the pool and daemon runs (default 2464x2056): a larger
+// frame makes the encoders the limit instead of the capture cycle (docs/performance.md).
 //
 // FG_BENCH_SMOKE set (the ctest smoke pass): tiny frames and seconds-long runs, so the
 // harness is exercised end to end; its numbers mean nothing. Exit 0 when the table was
 // written, whatever the verdicts; 1 on a harness error; 64 on bad arguments.
 
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "io/jxl_encoder.hpp"
 #include "io/malloc_tuning.hpp"
@@ -102,6 +108,16 @@ RunResults measure(const Mode& m, const fs::path& work) {
     return r;
 }
 
+// "4928x4112" -> {4928, 4112}; nullopt unless both are in a camera's [16, 8192].
+std::optional<std::pair<std::uint32_t, std::uint32_t>> parse_size(const std::string& s) {
+    unsigned w = 0;
+    unsigned h = 0;
+    char end = 0;
+    if (std::sscanf(s.c_str(), "%ux%u%c", &w, &h, &end) != 2) return std::nullopt;
+    if (w < 16 || w > 8192 || h < 16 || h > 8192) return std::nullopt;
+    return std::pair<std::uint32_t, std::uint32_t>{w, h};
+}
+
 void write_table(const Table& t, const fs::path& out) {
     const std::string md = render_markdown(t);
     std::ofstream(out / "bench-table.md") << md;
@@ -114,15 +130,23 @@ void write_table(const Table& t, const fs::path& out) {
 int main(int argc, char** argv) {
     fs::path out;
     bool quick = false;
+    std::optional<std::pair<std::uint32_t, std::uint32_t>> size;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--out" && i + 1 < argc) {
             out = argv[++i];
         } else if (a == "--quick") {
             quick = true;
+        } else if (a == "--size" && i + 1 < argc) {
+            size = parse_size(argv[++i]);
+            if (!size) {
+                std::cerr << "fg-bench-table: --size '" << argv[i]
+                          << "': expected WxH, each in [16, 8192] (a camera's limits)\n";
+                return 64;
+            }
         } else {
             std::cerr << "fg-bench-table: unknown argument '" << a
-                      << "': allowed --out DIR (required) and --quick\n";
+                      << "': allowed --out DIR (required), --quick and --size WxH\n";
             return 64;
         }
     }
@@ -132,7 +156,8 @@ int main(int argc, char** argv) {
     }
     try {
         fg::tune_malloc_for_large_frames();  // as the daemon does at start-up
-        const Mode m = mode_for(quick, std::getenv("FG_BENCH_SMOKE") != nullptr);
+        Mode m = mode_for(quick, std::getenv("FG_BENCH_SMOKE") != nullptr);
+        if (size) std::tie(m.width, m.height) = *size;
         fs::create_directories(out);
         Table t;
         t.machine.nproc = static_cast<int>(std::thread::hardware_concurrency());
