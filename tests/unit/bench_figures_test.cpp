@@ -86,5 +86,37 @@ TEST(BenchFigures, AnyDroppedFrameFailsTheDropFreeFigure) {
     EXPECT_EQ(f[4].verdict, Verdict::NotMeasured);  // no reaction run
 }
 
+TEST(BenchFigures, TheDetailsNameTheCycleCeilingAndTheCpuPerFrameOfBothSides) {
+    RunResults r;
+    r.nproc = 2;
+    // 1 worker: 100 frames for 1.5 s of CPU; 2 workers: 200 frames for 3.2 s.
+    r.encoders.rounds = {{{1, 10.0, 100, 10.0, 0, 1.5}, {2, 20.0, 200, 10.0, 0, 3.2}}};
+    ThroughputResult t;
+    t.saved = 260;
+    t.seconds = 10;
+    t.cpu_s = 2.6;  // 10 ms per frame
+    t.cycle_period_ms = {150.0, 150.0, 160.0};
+    t.thread_cpu_s = {{"fg-encode-0", 1.2}, {"firegimbal", 0.1}};
+    r.throughput = t;
+    const auto d = details(r);
+    ASSERT_EQ(d.size(), 3u);
+    EXPECT_NE(d[0].find("cycles 150.0 ms apart"), std::string::npos) << d[0];
+    EXPECT_NE(d[0].find("more than 26.7 frames/s"), std::string::npos) << d[0];
+    EXPECT_NE(d[1].find("the daemon 10.0 ms (0.26 of a core"), std::string::npos) << d[1];
+    EXPECT_NE(d[1].find("1 worker(s) 15.0 ms"), std::string::npos) << d[1];
+    EXPECT_NE(d[1].find("2 worker(s) 16.0 ms"), std::string::npos) << d[1];
+    // 10 ms per frame at the best layout's 20 frames/s: 0.2 cores.
+    EXPECT_NE(d[1].find("need 0.20 of the 2 cores"), std::string::npos) << d[1];
+    EXPECT_NE(d[2].find("fg-encode-0 12.0; firegimbal 1.0;"), std::string::npos) << d[2];
+    Table table;
+    table.details = d;
+    EXPECT_NE(render_markdown(table).find("- cycles 150.0 ms apart"), std::string::npos);
+    EXPECT_EQ(to_json(table)["details"].size(), 3u);
+}
+
+TEST(BenchFigures, NoDetailsWithoutADaemonRun) {
+    EXPECT_TRUE(details(RunResults{}).empty());
+}
+
 }  // namespace
 }  // namespace fg::bench

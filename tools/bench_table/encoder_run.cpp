@@ -7,11 +7,13 @@
 #include <condition_variable>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include "core/config.hpp"
+#include "core/pixel_pool.hpp"
 #include "io/encoder_pool.hpp"
 #include "sim/scene_renderer.hpp"
 #include "tools/bench_table/machine_info.hpp"
@@ -47,13 +49,18 @@ std::vector<CameraFrame> tower_frames(std::uint32_t width, std::uint32_t height)
 
 namespace {
 
-Frame copy_of(const CameraFrame& c, UnixMs unix_ms) {
+// The copy the daemon's sim camera makes of its cached view, into a buffer of the camera's
+// pool (core/pixel_pool) as the camera does: a new buffer per frame would cost this side page
+// faults the daemon does not pay (a frame above malloc's 32 MiB mmap threshold is mapped and
+// unmapped each time).
+Frame copy_of(const CameraFrame& c, PixelPool& spare, UnixMs unix_ms) {
     Frame f;
     f.camera = c.camera;
     f.format = c.format;
     f.width = c.width;
     f.height = c.height;
-    f.pixels = PixelBuffer(c.pixels);  // the copy the daemon's sim camera makes of its view
+    f.pixels = spare.take(c.pixels.size());
+    std::copy(c.pixels.begin(), c.pixels.end(), f.pixels.bytes().begin());
     f.tag.keep = true;
     f.tag.unix_ms = unix_ms;
     f.tag.heading_deg = kHeadingDeg;
@@ -65,8 +72,14 @@ Frame copy_of(const CameraFrame& c, UnixMs unix_ms) {
 class Feeder {
   public:
     explicit Feeder(const std::vector<CameraFrame>& frames) {
-        for (std::size_t i = 0; i < frames.size(); ++i)
+        for (std::size_t i = 0; i < frames.size(); ++i) {
             index_[frames[i].camera] = i;
+            spares_.push_back(std::make_shared<PixelPool>(3));  // as SimCamera's
+        }
+    }
+    // Threads: the caller's, before the feeder thread starts.
+    Frame first(const std::vector<CameraFrame>& frames, std::size_t i) {
+        return copy_of(frames[i], *spares_[i], next_ms_++);
     }
     // Threads: a pool worker.
     void saved(const std::string& camera) {
@@ -83,15 +96,16 @@ class Feeder {
                 const std::string camera = due_.front();
                 due_.pop_front();
                 lock.unlock();
-                pool.submit(copy_of(frames[index_.at(camera)], next_ms_++));
+                const std::size_t i = index_.at(camera);
+                pool.submit(copy_of(frames[i], *spares_[i], next_ms_++));
                 lock.lock();
             }
         }
     }
-    UnixMs next_ms() { return next_ms_++; }
 
   private:
     std::map<std::string, std::size_t> index_;
+    std::vector<std::shared_ptr<PixelPool>> spares_;  ///< one per camera, index_'s order
     std::mutex mutex_;
     std::condition_variable_any wake_;
     std::deque<std::string> due_;
@@ -116,9 +130,9 @@ PoolRun run_pool(const std::vector<CameraFrame>& frames, int workers, double war
         failure = camera + ": " + error;
     };
     EncoderPool pool(s, std::move(handlers));
-    for (const auto& f : frames)
-        for (int i = 0; i < 2; ++i)
-            pool.submit(copy_of(f, feeder.next_ms()));
+    for (std::size_t i = 0; i < frames.size(); ++i)
+        for (int k = 0; k < 2; ++k)
+            pool.submit(feeder.first(frames, i));
     std::jthread feeding([&](std::stop_token stop) { feeder.run(pool, frames, stop); });
     std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
     const auto t0 = SteadyClock::now();
