@@ -65,17 +65,28 @@ HealthEvents MotorHealth::on_telemetry(const MotorTelemetry& t, TimePoint now) {
     HealthEvents out;
     last_line_ = now;
     if (active(Fault::TelemetryStale)) clear(Fault::TelemetryStale, "telemetry is back", out);
-    track(Fault::Stall, t.sgt_stat == 1, good_stall_,
-          "stall detected (sgt_stat = 1, sgt_val = " + std::to_string(t.sgt_val) + ")", out);
-    track(Fault::Deviation, t.deviation_warn == 1, good_deviation_,
-          "position deviation (deviation_warn = 1, Xerr = " + std::to_string(t.Xerr) + ")", out);
+    track(
+        Fault::Stall, t.sgt_stat == 1, good_stall_, t,
+        [](const MotorTelemetry& l, const HealthSettings&) {
+            return "stall detected (sgt_stat = 1, sgt_val = " + std::to_string(l.sgt_val) + ")";
+        },
+        out);
+    track(
+        Fault::Deviation, t.deviation_warn == 1, good_deviation_, t,
+        [](const MotorTelemetry& l, const HealthSettings&) {
+            return "position deviation (deviation_warn = 1, Xerr = " + std::to_string(l.Xerr) + ")";
+        },
+        out);
     // While driving, Xerr is the controller's tracking lag: judged only at rest.
     if (t.is_moving == s_.stationary_is_moving) {
-        track(Fault::PositionError, magnitude(t.Xerr) > static_cast<std::uint64_t>(s_.xerr_max),
-              good_xerr_,
-              "position error Xerr = " + std::to_string(t.Xerr) + " counts beyond xerr_max " +
-                  std::to_string(s_.xerr_max) + " at rest",
-              out);
+        track(
+            Fault::PositionError, magnitude(t.Xerr) > static_cast<std::uint64_t>(s_.xerr_max),
+            good_xerr_, t,
+            [](const MotorTelemetry& l, const HealthSettings& s) {
+                return "position error Xerr = " + std::to_string(l.Xerr) +
+                       " counts beyond xerr_max " + std::to_string(s.xerr_max) + " at rest";
+            },
+            out);
     }
     if (active(Fault::StopTimeout)) {
         good_stationary_ = t.is_moving == s_.stationary_is_moving ? good_stationary_ + 1 : 0;
@@ -83,15 +94,25 @@ HealthEvents MotorHealth::on_telemetry(const MotorTelemetry& t, TimePoint now) {
             clear(Fault::StopTimeout, "gimbal stationary again at " + num(t.hdg) + " deg", out);
         }
     }
-    check_warning(Warning::TempHigh, t.temp > s_.temp_max_c,
-                  "temperature " + num(t.temp) + " C above temp_max_c " + num(s_.temp_max_c), out);
-    check_warning(Warning::HumidHigh, t.humid > s_.humid_max_pct,
-                  "humidity " + num(t.humid) + " % above humid_max_pct " + num(s_.humid_max_pct),
-                  out);
-    check_warning(Warning::FanHigh, t.fan_pwm >= s_.fan_max_pwm,
-                  "fan_pwm " + std::to_string(t.fan_pwm) + " at or above fan_max_pwm " +
-                      std::to_string(s_.fan_max_pwm),
-                  out);
+    check_warning(
+        Warning::TempHigh, t.temp > s_.temp_max_c, t,
+        [](const MotorTelemetry& l, const HealthSettings& s) {
+            return "temperature " + num(l.temp) + " C above temp_max_c " + num(s.temp_max_c);
+        },
+        out);
+    check_warning(
+        Warning::HumidHigh, t.humid > s_.humid_max_pct, t,
+        [](const MotorTelemetry& l, const HealthSettings& s) {
+            return "humidity " + num(l.humid) + " % above humid_max_pct " + num(s.humid_max_pct);
+        },
+        out);
+    check_warning(
+        Warning::FanHigh, t.fan_pwm >= s_.fan_max_pwm, t,
+        [](const MotorTelemetry& l, const HealthSettings& s) {
+            return "fan_pwm " + std::to_string(l.fan_pwm) + " at or above fan_max_pwm " +
+                   std::to_string(s.fan_max_pwm);
+        },
+        out);
     return out;
 }
 
@@ -143,11 +164,11 @@ void MotorHealth::clear(Fault f, std::string message, HealthEvents& out) {
 
 // A telemetry-flagged fault: raised on the first bad line, cleared after
 // clear_samples good ones in a row.
-void MotorHealth::track(Fault f, bool bad, int& good_run, const std::string& what,
+void MotorHealth::track(Fault f, bool bad, int& good_run, const MotorTelemetry& t, Message what,
                         HealthEvents& out) {
     if (bad) {
         good_run = 0;
-        if (!active(f)) raise(f, what, out);
+        if (!active(f)) raise(f, what(t, s_), out);
         return;
     }
     if (!active(f)) return;
@@ -157,12 +178,13 @@ void MotorHealth::track(Fault f, bool bad, int& good_run, const std::string& wha
     }
 }
 
-void MotorHealth::check_warning(Warning w, bool bad, const std::string& what, HealthEvents& out) {
+void MotorHealth::check_warning(Warning w, bool bad, const MotorTelemetry& t, Message what,
+                                HealthEvents& out) {
     const auto it = std::find(warnings_.begin(), warnings_.end(), w);
     if (bad && it == warnings_.end()) {
         warnings_.push_back(w);
-        out.push_back({HealthEvent::Kind::WarningRaised,
-                       std::string("motor controller warning ") + to_string(w) + ": " + what});
+        out.push_back({HealthEvent::Kind::WarningRaised, std::string("motor controller warning ") +
+                                                             to_string(w) + ": " + what(t, s_)});
     } else if (!bad && it != warnings_.end()) {
         warnings_.erase(it);
         out.push_back({HealthEvent::Kind::WarningCleared,

@@ -93,8 +93,14 @@ class MotorHealth {
     bool active(Fault f) const;
     void raise(Fault f, std::string message, HealthEvents& out);
     void clear(Fault f, std::string message, HealthEvents& out);
-    void track(Fault f, bool bad, int& good_run, const std::string& what, HealthEvents& out);
-    void check_warning(Warning w, bool bad, const std::string& what, HealthEvents& out);
+    /// A raise's message, built only when a fault or warning is raised: every telemetry
+    /// line (20 a second, paused or not) is checked, and formatting the messages of
+    /// faults that did not happen was a tenth of an idle daemon's CPU (docs/performance.md).
+    using Message = std::string (*)(const MotorTelemetry& t, const HealthSettings& s);
+    void track(Fault f, bool bad, int& good_run, const MotorTelemetry& t, Message what,
+               HealthEvents& out);
+    void check_warning(Warning w, bool bad, const MotorTelemetry& t, Message what,
+                       HealthEvents& out);
 
     HealthSettings s_;
     TimePoint last_line_;
