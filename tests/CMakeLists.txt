@@ -52,9 +52,10 @@ set(FG_SERIAL_TESTS
     display_test:e2e.DisplayE2E.WindowShowsTheFramesOnXvfb
     console_e2e_test:e2e.ConsoleE2E.SessionOnATerminal
     delivery_e2e_test:e2e.Delivery.BrokerKilledAndRestartedLosesNoCamEvent
-    aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill
-    soak_serial_removed_e2e_test:e2e.SoakSerialRemoved.ASerialDeviceRemovedAndRecreatedIsReopenedByTheDaemonAndLosesNoImage
-    soak_camera_killed_e2e_test:e2e.SoakCameraKilled.AGigeCameraKilledWhileStreamingIsReopenedByTheDaemonAndLosesNoImage)
+    aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
+# Not here: the two short soaks (soak_*_e2e_test, 20 s each). Their recovery bounds are
+# tens of seconds, so a neighbour's load does not threaten them, and run alone they would
+# add about two minutes of wall time to CI (normal and ASan suites).
 
 # In a sanitizer build every test is inside the fixture that clears the sanitizers' log
 # files before and fails if any report was written (tests/sanitizers/sanitizer_logs.cmake).
