@@ -7,6 +7,7 @@
 
 #include "core/motor_health.hpp"
 #include "tests/support/fake_time.hpp"
+#include "tests/support/motor_health_fixtures.hpp"
 
 namespace fg {
 namespace {
@@ -15,23 +16,11 @@ using namespace std::chrono_literals;
 using test::at;
 
 HealthSettings settings() {
-    HealthSettings s;
-    s.stale_after = 1000ms;
-    s.xerr_max = 100;
-    s.clear_samples = 3;
-    s.temp_max_c = 50.0;
-    s.humid_max_pct = 80.0;
-    s.fan_max_pwm = 200;
-    return s;
+    return test::health_limits();
 }
 
 MotorTelemetry good() {
-    MotorTelemetry t;
-    t.is_moving = 1;  // stationary_is_moving = 1
-    t.temp = 25.0;
-    t.humid = 40.0;
-    t.fan_pwm = 50;
-    return t;
+    return test::healthy_line();
 }
 
 // The one message the line raised.

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "tests/support/fake_time.hpp"
+#include "tests/support/motor_health_fixtures.hpp"
 
 namespace fg {
 namespace {
@@ -19,23 +20,11 @@ using K = HealthEvent::Kind;
 using test::at;
 
 HealthSettings settings() {
-    HealthSettings s;
-    s.stale_after = 1000ms;
-    s.xerr_max = 100;
-    s.clear_samples = 3;
-    s.temp_max_c = 50.0;
-    s.humid_max_pct = 80.0;
-    s.fan_max_pwm = 200;
-    return s;
+    return test::health_limits();
 }
 
 MotorTelemetry good() {
-    MotorTelemetry t;
-    t.is_moving = 1;  // stationary_is_moving = 1
-    t.temp = 25.0;
-    t.humid = 40.0;
-    t.fan_pwm = 50;
-    return t;
+    return test::healthy_line();
 }
 
 bool has(const HealthEvents& e, K kind) {

@@ -134,11 +134,9 @@ void SoakRun::read_only_fault(milliseconds hold) {
         await_status(shows_read_only_hold);
         parts_->read_only.engage();
         wait(hold);
-        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
-            fail("storage_readonly: no Status with capture_held \"storage read-only\" within " +
-                 std::to_string(kNoticeTimeout.count() / 1000) + " s; log " +
-                 parts_->tower.log_path().string());
-        awaited_ = nullptr;
+        expect_awaited(
+            "storage_readonly: no Status with capture_held \"storage read-only\" within " +
+            std::to_string(kNoticeTimeout.count() / 1000) + " s");
         parts_->read_only.release();
     } catch (const std::exception& e) {
         fail(e.what());
@@ -229,9 +227,7 @@ void SoakRun::camera_killed_fault(milliseconds hold) {
     });
     parts_->gige->kill();
     wait(hold);
-    if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
-        fail("camera_killed: no Status with cameras_online." + cam + " false within 30 s; log " +
-             parts_->tower.log_path().string());
+    expect_awaited("camera_killed: no Status with cameras_online." + cam + " false within 30 s");
     try {
         parts_->gige->start();
     } catch (const std::exception& e) {
@@ -244,38 +240,35 @@ void SoakRun::camera_killed_fault(milliseconds hold) {
     });
 }
 
+void SoakRun::expect_awaited(const std::string& missing) {
+    if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+        fail(missing + "; log " + parts_->tower.log_path().string());
+    awaited_ = nullptr;
+}
+
 void SoakRun::check_aftermath(const FaultRecord& done) {
     if (done.kind == FaultKind::CameraKilled) {
-        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
-            fail(
-                "camera_killed: no Status with the camera online and more reopens within 30 s "
-                "of its restart; log " +
-                parts_->tower.log_path().string());
-        awaited_ = nullptr;
+        expect_awaited(
+            "camera_killed: no Status with the camera online and more reopens within 30 s of "
+            "its restart");
         faults_.back().evidence = pending_evidence_ + ", after: " +
                                   std::to_string(camera_reopens(last_status_, kGigeCamera)) +
                                   " (the daemon reopened it)";
         return;
     }
     if (done.kind == FaultKind::SerialRemoved) {
-        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
-            fail(
-                "serial_removed: no Status with serial_open true and more serial_reopens "
-                "within 30 s of the re-creation; log " +
-                parts_->tower.log_path().string());
-        awaited_ = nullptr;
+        expect_awaited(
+            "serial_removed: no Status with serial_open true and more serial_reopens within "
+            "30 s of the re-creation");
         faults_.back().evidence = pending_evidence_ +
                                   ", after: " + std::to_string(serial_reopens(last_status_)) +
                                   " (the daemon reopened the same path)";
         return;
     }
     if (done.kind == FaultKind::CredentialsRevoked) {
-        if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
-            fail(
-                "credentials_revoked: no Status with broker.connected, more failed_connects "
-                "than before and last_error \"not authorized\" after the restore; log " +
-                parts_->tower.log_path().string());
-        awaited_ = nullptr;
+        expect_awaited(
+            "credentials_revoked: no Status with broker.connected, more failed_connects than "
+            "before and last_error \"not authorized\" after the restore");
     } else if (done.kind == FaultKind::RootDeleted) {
         // The daemon looks every 5 s (docs/reliability.md, disk faults).
         const fs::path journal = parts_->root / ".outbox" / "outbox.journal";

@@ -55,6 +55,9 @@ class SoakRun {
     void check_aftermath(const FaultRecord& done);
     /// From now on, each live Status is tested by `shows`; awaited_seen_ says if one did.
     void await_status(std::function<bool(const nlohmann::json&)> shows);
+    /// Waits up to kNoticeTimeout for that Status, then stops testing; fails naming
+    /// `missing` (and the daemon's log) when none came.
+    void expect_awaited(const std::string& missing);
     void fifo(const std::string& line);
     void drain_and_stop();
     SoakReport report();
