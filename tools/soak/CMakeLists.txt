@@ -4,7 +4,7 @@
 # fg_soak_logic: the pure parts (schedule, reconciliation, fit, recovery, report, options),
 # which tests/unit/soak_logic_test.cpp links.
 add_library(fg_soak_logic STATIC fault_schedule.cpp reconcile.cpp flat_fit.cpp recovery.cpp
-            fault_evidence.cpp serial_evidence.cpp camera_evidence.cpp soak_report.cpp soak_options.cpp)
+            fault_evidence.cpp status_fields.cpp serial_evidence.cpp camera_evidence.cpp soak_report.cpp soak_options.cpp)
 target_include_directories(fg_soak_logic PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_soak_logic PUBLIC fg_core nlohmann_json::nlohmann_json)
 

@@ -1,15 +1,13 @@
 #include "tools/soak/camera_evidence.hpp"
 
+#include "tools/soak/status_fields.hpp"
+
 namespace fg::soak {
 
 namespace {
 
 const nlohmann::json* counters_of(const nlohmann::json& status, const std::string& name) {
-    if (!status.is_object()) return nullptr;
-    const auto all = status.find("camera_counters");
-    if (all == status.end() || !all->is_object()) return nullptr;
-    const auto c = all->find(name);
-    return c != all->end() && c->is_object() ? &*c : nullptr;
+    return object_field(object_field(&status, "camera_counters"), name);
 }
 
 }  // namespace
@@ -24,10 +22,7 @@ std::optional<bool> camera_online(const nlohmann::json& status, const std::strin
 }
 
 std::int64_t camera_reopens(const nlohmann::json& status, const std::string& name) {
-    const auto* c = counters_of(status, name);
-    if (!c) return 0;
-    const auto n = c->find("reopens");
-    return n != c->end() && n->is_number_integer() ? n->get<std::int64_t>() : 0;
+    return integer_field(counters_of(status, name), "reopens");
 }
 
 std::string camera_state_reason(const nlohmann::json& status, const std::string& name) {

@@ -2,23 +2,20 @@
 
 #include <string>
 
+#include "tools/soak/status_fields.hpp"
+
 namespace fg::soak {
 
 namespace {
 
 const nlohmann::json* broker_of(const nlohmann::json& status) {
-    if (!status.is_object()) return nullptr;
-    const auto b = status.find("broker");
-    return b != status.end() && b->is_object() ? &*b : nullptr;
+    return object_field(&status, "broker");
 }
 
 }  // namespace
 
 std::int64_t failed_connects(const nlohmann::json& status) {
-    const auto* b = broker_of(status);
-    if (!b) return 0;
-    const auto n = b->find("failed_connects");
-    return n != b->end() && n->is_number_integer() ? n->get<std::int64_t>() : 0;
+    return integer_field(broker_of(status), "failed_connects");
 }
 
 bool shows_refused_login(const nlohmann::json& status, std::int64_t failed_before) {

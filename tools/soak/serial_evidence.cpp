@@ -1,5 +1,7 @@
 #include "tools/soak/serial_evidence.hpp"
 
+#include "tools/soak/status_fields.hpp"
+
 namespace fg::soak {
 
 namespace {
@@ -13,11 +15,7 @@ std::optional<std::string> text_of(const nlohmann::json& status, const char* key
 }  // namespace
 
 std::int64_t serial_reopens(const nlohmann::json& status) {
-    if (!status.is_object()) return 0;
-    const auto c = status.find("counters");
-    if (c == status.end() || !c->is_object()) return 0;
-    const auto n = c->find("serial_reopens");
-    return n != c->end() && n->is_number_integer() ? n->get<std::int64_t>() : 0;
+    return integer_field(object_field(&status, "counters"), "serial_reopens");
 }
 
 bool shows_serial_reopened(const nlohmann::json& status, std::int64_t reopens_before) {
