@@ -239,6 +239,16 @@ std::vector<GlobalKey> sim_keys() {
     };
 }
 
+// After the last key of `section`: each area's own key file (config_keys_<area>.cpp) adds
+// to a section this file starts, and --help and the docs list every section once.
+void insert_after_section(std::vector<GlobalKey>& all, std::string_view section,
+                          const std::vector<GlobalKey>& keys) {
+    const auto last = std::find_if(all.rbegin(), all.rend(), [&](const GlobalKey& k) {
+                          return k.section == section;
+                      }).base();
+    all.insert(last, keys.begin(), keys.end());
+}
+
 std::vector<GlobalKey> build_global_keys() {
     std::vector<GlobalKey> all;
     for (auto part :

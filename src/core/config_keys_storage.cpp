@@ -1,7 +1,5 @@
 #include "core/config_keys_storage.hpp"
 
-#include <algorithm>
-
 #include "core/config_key_kinds.hpp"
 
 namespace fg::config {
@@ -25,14 +23,6 @@ std::vector<GlobalKey> storage_retention_keys() {
                          "keep forever"},
                         0, 36500, field(&S::max_age_days)),
     };
-}
-
-void insert_after_section(std::vector<GlobalKey>& all, std::string_view section,
-                          const std::vector<GlobalKey>& keys) {
-    const auto last = std::find_if(all.rbegin(), all.rend(), [&](const GlobalKey& k) {
-                          return k.section == section;
-                      }).base();
-    all.insert(last, keys.begin(), keys.end());
 }
 
 }  // namespace fg::config
