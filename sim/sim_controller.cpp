@@ -42,6 +42,7 @@ SimController::SimController(boost::asio::io_context& io, const Config::Sim& phy
       device_path_(pty_->device_path()),
       model_(physics, stationary_is_moving, start_heading_deg, Clock::now()),
       period_(telemetry_period(physics.telemetry_hz)),
+      flood_period_(telemetry_period(kFloodLinesPerSecond)),
       // The descriptor gets its own copy of the master fd: it closes what it owns, and
       // the Pty keeps the original for write_or_drop().
       master_(io, dup_or_throw(pty_->master_fd())),
@@ -150,9 +151,10 @@ void SimController::control_logged(std::string_view line) {
 }
 
 void SimController::schedule_tick() {
-    next_tick_ += period_;
+    const auto period = model_.faults().flood ? flood_period_ : period_;
+    next_tick_ += period;
     const auto now = Clock::now();
-    if (next_tick_ < now) next_tick_ = now + period_;  // fell behind: skip, do not burst
+    if (next_tick_ < now) next_tick_ = now + period;  // fell behind: skip, do not burst
     tick_timer_.expires_at(next_tick_);
     tick_timer_.async_wait(
         [this, alive = std::weak_ptr<int>(alive_)](const boost::system::error_code& ec) {

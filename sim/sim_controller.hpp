@@ -12,6 +12,7 @@
 // closed (the kernel removes its /dev/pts node and hangs up the client) and the link is
 // deleted; `unplug off` opens a new pty and places the link again at the same path. It
 // needs a link path (a re-created pty gets whatever /dev/pts number is free).
+// `flood on` streams kFloodLinesPerSecond lines instead of telemetry_hz (from the next tick).
 // Destroy it on the io_context's thread or after the io_context stopped running.
 
 #include <array>
@@ -55,6 +56,8 @@ class SimController {
     const std::string& device_path() const { return device_path_; }
     /// The pty is removed by `unplug on`.
     bool unplugged() const { return !pty_; }
+    /// `flood on`: kFloodLinesPerSecond lines. On the io_context's thread.
+    bool flooding() const { return model_.faults().flood; }
     /// The exact heading (settling included) as of the latest telemetry tick or command.
     double heading() const { return heading_.load(std::memory_order_relaxed); }
 
@@ -90,6 +93,7 @@ class SimController {
     std::string device_path_;
     MotorModel model_;
     Clock::duration period_;
+    Clock::duration flood_period_;  ///< `flood on` (sim_faults.hpp)
     boost::asio::posix::stream_descriptor master_;
     boost::asio::steady_timer tick_timer_;
     boost::asio::steady_timer retry_timer_;

@@ -25,7 +25,7 @@ std::optional<T> number(std::string_view v) {
 
 constexpr const char* kAllowed =
     "allowed: stall on|off, deviation on|off, xerr N, silence on|off, garble on|off, temp "
-    "C|off, unplug on|off, clear";
+    "C|off, unplug on|off, flood on|off, clear";
 
 }  // namespace
 
@@ -52,14 +52,15 @@ std::optional<std::string> apply_fault_line(std::string_view raw, SimFaults& f) 
         return std::nullopt;
     }
     if (word == "stall" || word == "deviation" || word == "silence" || word == "garble" ||
-        word == "unplug") {
+        word == "unplug" || word == "flood") {
         const auto v = on_off(arg);
         if (!v) return bad + kAllowed;
         (word == "stall"       ? f.stall
          : word == "deviation" ? f.deviation
          : word == "silence"   ? f.silent
          : word == "garble"    ? f.garbled
-                               : f.unplugged) = *v;
+         : word == "unplug"    ? f.unplugged
+                               : f.flood) = *v;
         return std::nullopt;
     }
     if (word == "xerr") {

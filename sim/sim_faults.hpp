@@ -16,6 +16,8 @@
 // | unplug on|off      | the serial device is removed (pty closed, its /dev/pts node and |
 // |                    |   the link gone) and, on `off`, re-created at the same link    |
 // |                    |   (SimController acts on it; needs a link path)                |
+// | flood on|off       | telemetry at kFloodLinesPerSecond instead of telemetry_hz      |
+// |                    |   (SimController acts on it)                                   |
 // | clear              | all of the above off                                           |
 //
 // Pure parsing; no state beyond the struct.
@@ -35,10 +37,14 @@ struct SimFaults {
     bool silent = false;
     bool garbled = false;
     bool unplugged = false;  ///< not the motor's: SimController removes the device
+    bool flood = false;      ///< not the motor's: SimController's line rate
     std::optional<double> temp_c;
 
     bool operator==(const SimFaults&) const = default;
 };
+
+/// `flood on`: 50 times the default 20 lines/s, far faster than the daemon's loop needs.
+inline constexpr double kFloodLinesPerSecond = 1000.0;
 
 /// Longer than the daemon's 512-byte line limit (core/line_splitter.hpp).
 inline constexpr std::size_t kGarbledLineBytes = 600;

@@ -329,5 +329,24 @@ TEST_F(SimFixture, InjectedFaultsShowInTheTelemetry) {
     }));
 }
 
+// `flood on` (the soak's telemetry_flood): the controller streams 1000 lines a second
+// instead of its configured rate, each still a whole telemetry line; `flood off` goes back.
+// At the 10 lines/s configured here, 300 lines within the wait would take 30 s.
+TEST_F(SimFixture, AFloodStreamsAThousandWholeLinesASecondUntilItIsSwitchedOff) {
+    make_sim(1, {}, 10.0);
+    attach_link();
+    ASSERT_TRUE(rec_.wait([&] { return !rec_.lines.empty(); }));
+    on_io([&] { EXPECT_FALSE(sim_->control("flood on")); });
+    const auto before = rec_.snapshot(rec_.lines).size();
+    ASSERT_TRUE(rec_.wait([&] { return rec_.lines.size() >= before + 300; }, 5s))
+        << "no flood: " << rec_.snapshot(rec_.lines).size() - before << " lines";
+    for (const auto& line : rec_.snapshot(rec_.lines))
+        EXPECT_TRUE(parsed(line)) << line;
+    on_io([&] {
+        EXPECT_FALSE(sim_->control("flood off"));
+        EXPECT_FALSE(sim_->flooding());
+    });
+}
+
 }  // namespace
 }  // namespace fg
