@@ -40,10 +40,11 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # soak_*_e2e_test: fg-soak drives a whole tower for a short soak; like
 # e2e.Soak.ATwentySecondSoak... (a plain CTest, no concurrency label) it is a driver of the
 # daemon's e2e tests, which run under TSan themselves; soak_camera_killed_e2e_test also
-# has an Aravis camera (above).
+# has an Aravis camera (above), as has soak_start_faults_e2e_test.
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
     camera_faults_e2e_test clock_e2e_test
-    display_test soak_serial_removed_e2e_test soak_camera_killed_e2e_test)
+    display_test soak_serial_removed_e2e_test soak_camera_killed_e2e_test
+    soak_start_faults_e2e_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
@@ -53,7 +54,7 @@ set(FG_SERIAL_TESTS
     console_e2e_test:e2e.ConsoleE2E.SessionOnATerminal
     delivery_e2e_test:e2e.Delivery.BrokerKilledAndRestartedLosesNoCamEvent
     aravis_e2e_test:e2e.AravisE2E.FourCamerasEveryKeptFrameSavedAndAnnouncedAndOneSurvivesAKill)
-# Not here: the two short soaks (soak_*_e2e_test, 20 s each). Their recovery bounds are
+# Not here: the three short soaks (soak_*_e2e_test, 16 to 45 s each). Their recovery bounds are
 # tens of seconds, so a neighbour's load does not threaten them, and run alone they would
 # add about two minutes of wall time to CI (normal and ASan suites).
 
@@ -111,8 +112,10 @@ target_link_libraries(soak_fault_kinds_test PRIVATE fg_soak_logic)
 target_link_libraries(soak_storage_test PRIVATE fg_soak_storage)
 target_link_libraries(soak_serial_removed_test PRIVATE fg_soak_logic)
 target_link_libraries(soak_camera_killed_test PRIVATE fg_soak_logic)
+target_link_libraries(soak_start_faults_test PRIVATE fg_soak_logic)
 add_dependencies(soak_camera_killed_e2e_test fg-soak)
 add_dependencies(soak_serial_removed_e2e_test fg-soak)
+add_dependencies(soak_start_faults_e2e_test fg-soak)
 add_test(NAME e2e.Soak.ATwentySecondSoakWithThreeFaultsReconcilesEveryCamEvent
          COMMAND fg-soak --duration 20s --seed 11 --gap 3-4 --hold 1-2
                  --faults camera_off,daemon_kill,broker_kill --out ${PROJECT_BINARY_DIR}/soak-smoke)

@@ -4,7 +4,8 @@
 # fg_soak_logic: the pure parts (schedule, reconciliation, fit, recovery, report, options),
 # which tests/unit/soak_logic_test.cpp links.
 add_library(fg_soak_logic STATIC fault_schedule.cpp reconcile.cpp flat_fit.cpp recovery.cpp
-            fault_evidence.cpp status_fields.cpp serial_evidence.cpp camera_evidence.cpp soak_report.cpp soak_options.cpp)
+            fault_evidence.cpp status_fields.cpp serial_evidence.cpp camera_evidence.cpp
+            restart_evidence.cpp soak_report.cpp soak_options.cpp)
 target_include_directories(fg_soak_logic PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_soak_logic PUBLIC fg_core nlohmann_json::nlohmann_json)
 
@@ -13,8 +14,8 @@ target_link_libraries(fg_soak_logic PUBLIC fg_core nlohmann_json::nlohmann_json)
 add_library(fg_soak_storage STATIC image_ledger.cpp read_only_view.cpp)
 target_include_directories(fg_soak_storage PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_executable(fg-soak main.cpp soak_run.cpp soak_faults.cpp soak_tower.cpp soak_subscriber.cpp
-               broker_gate.cpp)
+add_executable(fg-soak main.cpp soak_run.cpp soak_faults.cpp soak_faults_camera.cpp
+               soak_faults_restart.cpp soak_tower.cpp soak_subscriber.cpp broker_gate.cpp)
 target_link_libraries(fg-soak PRIVATE fg_soak_logic fg_soak_storage fg_test_support
                       PahoMqttCpp::paho-mqttpp3 Threads::Threads)
 add_dependencies(fg-soak firegimbal)

@@ -8,7 +8,7 @@ namespace fg::soak {
 
 namespace {
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 15> kNames{{
+constexpr std::array<std::pair<FaultKind, std::string_view>, 20> kNames{{
     {FaultKind::SerialSilence, "serial_silence"},
     {FaultKind::SerialGarble, "serial_garble"},
     {FaultKind::SerialStall, "serial_stall"},
@@ -24,6 +24,11 @@ constexpr std::array<std::pair<FaultKind, std::string_view>, 15> kNames{{
     {FaultKind::RootDeleted, "root_deleted"},
     {FaultKind::SerialRemoved, "serial_removed"},
     {FaultKind::CameraKilled, "camera_killed"},
+    {FaultKind::TelemetryFlood, "telemetry_flood"},
+    {FaultKind::CameraLossy, "camera_lossy"},
+    {FaultKind::BrokerDownRestart, "broker_down_restart"},
+    {FaultKind::CameraAbsentStart, "camera_absent_start"},
+    {FaultKind::TermHoming, "term_homing"},
 }};
 
 std::string allowed_names() {

@@ -34,6 +34,11 @@ enum class FaultKind {
     RootDeleted,         ///< the image root deleted (at once; the daemon recreates it)
     SerialRemoved,       ///< `unplug on` (pty and link gone) ... `unplug off` (re-created)
     CameraKilled,        ///< SIGKILL of the fake GigE camera while streaming; restarted
+    TelemetryFlood,      ///< `flood on` (1000 lines/s) ... `flood off`
+    CameraLossy,         ///< the GigE camera restarted losing packets (`-r`); then without
+    BrokerDownRestart,   ///< broker down; the daemon SIGTERMed and started again; broker back
+    CameraAbsentStart,   ///< the daemon restarted without the GigE camera; the camera back
+    TermHoming,          ///< `init` Command; SIGTERM during the homing wait; started again
 };
 
 /// Every kind, in the enum's order.
@@ -52,10 +57,11 @@ struct PlannedFault {
 
 struct ScheduleSettings {
     std::vector<FaultKind> kinds = all_fault_kinds();
-    Millis min_gap{4000};
-    Millis max_gap{12000};
+    // A round of all 20 kinds fits the 5-minute CI soak with these (docs/reliability.md).
+    Millis min_gap{3000};
+    Millis max_gap{8000};
     Millis min_hold{1000};
-    Millis max_hold{5000};
+    Millis max_hold{4000};
 };
 
 /// SplitMix64 (Steele, Lea, Flood 2014): small, fast and the same everywhere.

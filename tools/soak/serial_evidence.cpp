@@ -38,4 +38,26 @@ std::string SerialLossEvidence::summary() const {
            "; capture_held " + (held_ ? "\"" + *held_ + "\"" : std::string("none"));
 }
 
+TelemetryCount telemetry_count(const nlohmann::json& status) {
+    const auto* c = object_field(&status, "counters");
+    return {integer_field(c, "telemetry_lines"), integer_field(c, "telemetry_rejected")};
+}
+
+bool shows_flood(const nlohmann::json& status, const TelemetryCount& before) {
+    return telemetry_count(status).lines - before.lines >= kFloodLinesSeen;
+}
+
+std::string flood_summary(const TelemetryCount& before, const TelemetryCount& after) {
+    return "telemetry_lines +" + std::to_string(after.lines - before.lines) +
+           ", telemetry_rejected +" + std::to_string(after.rejected - before.rejected);
+}
+
+std::string flood_failure(const TelemetryCount& before, const TelemetryCount& after) {
+    const auto lines = after.lines - before.lines;
+    const auto rejected = after.rejected - before.rejected;
+    if (rejected * 100 <= lines) return {};
+    return "telemetry_flood: " + std::to_string(rejected) + " of " + std::to_string(lines) +
+           " lines rejected during the flood, more than 1 % (lines merged or split?)";
+}
+
 }  // namespace fg::soak

@@ -11,6 +11,11 @@
 // `last_error` a moment later.
 // After it is back: `serial_open` true and `counters.serial_reopens` above its count from
 // before the fault (the daemon reopened the same path, not a restart of the daemon).
+//
+// telemetry_flood (`flood on`: 1000 lines/s): `counters.telemetry_lines` rising by at
+// least kFloodLinesSeen while it lasts, and at most 1 % of those lines rejected
+// (`counters.telemetry_rejected`): a full pty queue may tear a few, as a real UART loses
+// bytes, but a reader that merged or split lines would reject far more.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -23,6 +28,23 @@ namespace fg::soak {
 std::int64_t serial_reopens(const nlohmann::json& status);
 /// The device is open again and was reopened more often than `reopens_before`.
 bool shows_serial_reopened(const nlohmann::json& status, std::int64_t reopens_before);
+
+/// More lines than 20 lines/s (the normal rate) could bring during a flood's hold.
+inline constexpr std::int64_t kFloodLinesSeen = 500;
+
+/// Status `counters.telemetry_lines` and `counters.telemetry_rejected`; 0 when absent.
+struct TelemetryCount {
+    std::int64_t lines = 0;
+    std::int64_t rejected = 0;
+};
+TelemetryCount telemetry_count(const nlohmann::json& status);
+/// At least kFloodLinesSeen lines more than `before`.
+bool shows_flood(const nlohmann::json& status, const TelemetryCount& before);
+/// "telemetry_lines +N, telemetry_rejected +M" from `before` to `after`.
+std::string flood_summary(const TelemetryCount& before, const TelemetryCount& after);
+/// Empty when the lines rejected since `before` are at most 1 % of the lines since; else
+/// why not, with both counts.
+std::string flood_failure(const TelemetryCount& before, const TelemetryCount& after);
 
 class SerialLossEvidence {
   public:

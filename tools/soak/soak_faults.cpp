@@ -10,7 +10,6 @@
 #include <memory>
 
 #include "tests/support/process.hpp"
-#include "tools/soak/camera_evidence.hpp"
 #include "tools/soak/fault_evidence.hpp"
 #include "tools/soak/serial_evidence.hpp"
 #include "tools/soak/soak_parts.hpp"
@@ -25,8 +24,6 @@ namespace {
 
 // A frozen link is noticed after about 2.6 x keepalive (docs/configuration.md).
 constexpr milliseconds kFreezeBase{kKeepaliveS * 2600};
-// How long the daemon may take to show a fault it must report (a Status a second).
-constexpr milliseconds kNoticeTimeout = 30s;
 
 }  // namespace
 
@@ -61,8 +58,8 @@ void SoakRun::broker_fault(FaultKind kind, milliseconds hold) {
         broker_down_ = true;
         kind == FaultKind::BrokerKill ? broker.kill() : broker.stop();
         wait(hold);
-        broker.start();
-        broker_down_ = false;
+        broker_back();
+        return;
     }
     if (!parts_->subscriber.connected()) {
         try {
@@ -74,18 +71,17 @@ void SoakRun::broker_fault(FaultKind kind, milliseconds hold) {
     parts_->gate.release();
 }
 
-void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
-    daemon_expected_ = false;
-    const bool term = kind == FaultKind::DaemonTerm;
-    const auto code = parts_->tower.stop(term ? SIGTERM : SIGKILL, term ? 30s : 10s, now_s(),
-                                         std::string(fault_name(kind)));
-    if (term && code != 0)
-        fail("SIGTERM: the daemon " +
-             (code ? "exited " + std::to_string(*code) : std::string("did not exit in 30 s")) +
-             ", expected exit 0; log " + parts_->tower.log_path().string());
-    wait(hold);
-    parts_->tower.start(now_s());
-    daemon_expected_ = true;
+void SoakRun::broker_back() {
+    parts_->broker.start();
+    broker_down_ = false;
+    if (!parts_->subscriber.connected()) {
+        try {
+            parts_->subscriber.connect();
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+    }
+    parts_->gate.release();
 }
 
 // The operator changes the tower's password on the broker only; mosquitto 2 drops a
@@ -94,7 +90,7 @@ void SoakRun::daemon_fault(FaultKind kind, milliseconds hold) {
 // login refused after the change, so the refusal really happened (a connection through
 // the gate is not enough: on a busy machine its CONNECT can reach mosquitto after the
 // restore and succeed); then restored, and the refusal must show in Status
-// (check_aftermath).
+// (its aftermath).
 void SoakRun::credentials_fault(milliseconds hold) {
     auto& p = *parts_;
     const std::int64_t failed_before = failed_connects(last_status_);
@@ -125,6 +121,11 @@ void SoakRun::credentials_fault(milliseconds hold) {
     } catch (const std::exception& e) {
         fail(std::string("credentials_revoked: ") + e.what());
     }
+    aftermath_ = [this] {
+        expect_awaited(
+            "credentials_revoked: no Status with broker.connected, more failed_connects than "
+            "before and last_error \"not authorized\" after the restore");
+    };
 }
 
 // Held for `hold` and until a Status says capture is held for it (the first frame saved
@@ -161,6 +162,14 @@ void SoakRun::root_deleted_fault(milliseconds hold) {
         fail(e.what());
     }
     parts_->gate.release();
+    aftermath_ = [this] {
+        // The daemon looks every 5 s (docs/reliability.md, disk faults).
+        const fs::path journal = parts_->root / ".outbox" / "outbox.journal";
+        const fs::path lock = parts_->root / ".firegimbal.lock";
+        if (!wait_until([&] { return fs::exists(journal) && fs::exists(lock); }, kNoticeTimeout))
+            fail("root_deleted: " + journal.string() + " or " + lock.string() +
+                 " not back within 30 s; log " + parts_->tower.log_path().string());
+    };
 }
 
 namespace {
@@ -183,7 +192,7 @@ bool link_gone(const fs::path& link) {
 // the link the daemon opens. Held for `hold` and until Status has shown the loss (the
 // error naming the device, capture held: serial_evidence.hpp); then `unplug off`
 // re-creates the pty at the same link, and the daemon must reopen it by itself
-// (check_aftermath: serial_reopens up, within 30 s).
+// (its aftermath: serial_reopens up, within 30 s).
 void SoakRun::serial_removed_fault(milliseconds hold) {
     const fs::path link = parts_->serial_link();
     const std::string before = link_target(link);
@@ -204,40 +213,37 @@ void SoakRun::serial_removed_fault(milliseconds hold) {
     fifo("unplug off");
     if (!wait_until([&] { return fs::exists(link); }, 10s))
         fail("serial_removed: " + link.string() + " not re-created 10 s after `unplug off`");
-    pending_evidence_ = "device " + before + " removed (link gone), re-created as " +
-                        link_target(link) + "; while gone: " + loss->summary() +
-                        "; serial_reopens before: " + std::to_string(reopens_before);
+    const std::string seen = "device " + before + " removed (link gone), re-created as " +
+                             link_target(link) + "; while gone: " + loss->summary() +
+                             "; serial_reopens before: " + std::to_string(reopens_before);
     await_status([reopens_before](const nlohmann::json& s) {
         return shows_serial_reopened(s, reopens_before);
     });
+    aftermath_ = [this, seen] {
+        expect_awaited(
+            "serial_removed: no Status with serial_open true and more serial_reopens within "
+            "30 s of the re-creation");
+        faults_.back().evidence = seen +
+                                  ", after: " + std::to_string(serial_reopens(last_status_)) +
+                                  " (the daemon reopened the same path)";
+    };
 }
 
-// The GigE camera's process SIGKILLed while the tower streams from it (the fake answers
-// nothing from that instant: a pulled cable or a crashed camera). Held for `hold` and
-// until Status shows it offline; then started again at the same address, and the daemon
-// must reopen it by itself (check_aftermath: its reopens up, within 30 s).
-void SoakRun::camera_killed_fault(milliseconds hold) {
-    const std::string cam = kGigeCamera;
-    const std::int64_t reopens_before = camera_reopens(last_status_, cam);
-    auto why = std::make_shared<std::string>();
-    await_status([cam, why](const nlohmann::json& s) {
-        if (camera_online(s, cam) != false) return false;
-        *why = camera_state_reason(s, cam);
-        return true;
-    });
-    parts_->gige->kill();
+// A flood of telemetry, 50 times the normal rate (`flood on`: 1000 lines/s). Held for
+// `hold` and until Status counted kFloodLinesSeen more lines (serial_evidence.hpp);
+// then `flood off`. At most 1 % of the flood's lines may be rejected.
+void SoakRun::telemetry_flood_fault(milliseconds hold) {
+    const TelemetryCount before = telemetry_count(last_status_);
+    await_status([before](const nlohmann::json& s) { return shows_flood(s, before); });
+    fifo("flood on");
     wait(hold);
-    expect_awaited("camera_killed: no Status with cameras_online." + cam + " false within 30 s");
-    try {
-        parts_->gige->start();
-    } catch (const std::exception& e) {
-        fail(std::string("camera_killed: the fake camera did not start again: ") + e.what());
-    }
-    pending_evidence_ = "while dead: cameras_online." + cam + " false, state_reason \"" + *why +
-                        "\"; reopens before: " + std::to_string(reopens_before);
-    await_status([cam, reopens_before](const nlohmann::json& s) {
-        return shows_camera_reopened(s, cam, reopens_before);
-    });
+    expect_awaited("telemetry_flood: no Status with " + std::to_string(kFloodLinesSeen) +
+                   " more telemetry_lines within 30 s of `flood on`");
+    const TelemetryCount after = telemetry_count(last_status_);
+    fifo("flood off");
+    if (const auto why = flood_failure(before, after); !why.empty()) fail(why);
+    const std::string seen = "during the flood: " + flood_summary(before, after);
+    aftermath_ = [this, seen] { faults_.back().evidence = seen; };
 }
 
 void SoakRun::expect_awaited(const std::string& missing) {
@@ -246,37 +252,11 @@ void SoakRun::expect_awaited(const std::string& missing) {
     awaited_ = nullptr;
 }
 
-void SoakRun::check_aftermath(const FaultRecord& done) {
-    if (done.kind == FaultKind::CameraKilled) {
-        expect_awaited(
-            "camera_killed: no Status with the camera online and more reopens within 30 s of "
-            "its restart");
-        faults_.back().evidence = pending_evidence_ + ", after: " +
-                                  std::to_string(camera_reopens(last_status_, kGigeCamera)) +
-                                  " (the daemon reopened it)";
-        return;
-    }
-    if (done.kind == FaultKind::SerialRemoved) {
-        expect_awaited(
-            "serial_removed: no Status with serial_open true and more serial_reopens within "
-            "30 s of the re-creation");
-        faults_.back().evidence = pending_evidence_ +
-                                  ", after: " + std::to_string(serial_reopens(last_status_)) +
-                                  " (the daemon reopened the same path)";
-        return;
-    }
-    if (done.kind == FaultKind::CredentialsRevoked) {
-        expect_awaited(
-            "credentials_revoked: no Status with broker.connected, more failed_connects than "
-            "before and last_error \"not authorized\" after the restore");
-    } else if (done.kind == FaultKind::RootDeleted) {
-        // The daemon looks every 5 s (docs/reliability.md, disk faults).
-        const fs::path journal = parts_->root / ".outbox" / "outbox.journal";
-        const fs::path lock = parts_->root / ".firegimbal.lock";
-        if (!wait_until([&] { return fs::exists(journal) && fs::exists(lock); }, kNoticeTimeout))
-            fail("root_deleted: " + journal.string() + " or " + lock.string() +
-                 " not back within 30 s; log " + parts_->tower.log_path().string());
-    }
+void SoakRun::check_aftermath() {
+    if (!aftermath_) return;
+    const auto then = std::move(aftermath_);
+    aftermath_ = nullptr;
+    then();
 }
 
 RecoveryWatch SoakRun::inject(const PlannedFault& f) {
@@ -332,6 +312,21 @@ RecoveryWatch SoakRun::inject(const PlannedFault& f) {
             break;
         case FaultKind::CameraKilled:
             camera_killed_fault(f.hold);
+            break;
+        case FaultKind::TelemetryFlood:
+            telemetry_flood_fault(f.hold);
+            break;
+        case FaultKind::CameraLossy:
+            camera_lossy_fault(f.hold);
+            break;
+        case FaultKind::CameraAbsentStart:
+            camera_absent_start_fault(f.hold);
+            break;
+        case FaultKind::BrokerDownRestart:
+            broker_down_restart_fault(f.hold);
+            break;
+        case FaultKind::TermHoming:
+            term_homing_fault(f.hold);
             break;
     }
     return RecoveryWatch(r, now_s(), wall_ms());  // cleared: now

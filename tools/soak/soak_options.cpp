@@ -55,8 +55,10 @@ std::pair<Millis, Millis> parse_seconds_range(const std::string& flag, const std
 }
 
 bool wants_gige(const SoakOptions& o) {
-    const auto& k = o.schedule.kinds;
-    return std::find(k.begin(), k.end(), FaultKind::CameraKilled) != k.end();
+    return std::any_of(o.schedule.kinds.begin(), o.schedule.kinds.end(), [](FaultKind k) {
+        return k == FaultKind::CameraKilled || k == FaultKind::CameraLossy ||
+               k == FaultKind::CameraAbsentStart;
+    });
 }
 
 SoakOptions parse_soak_args(const std::vector<std::string>& args) {
@@ -95,7 +97,7 @@ SoakOptions parse_soak_args(const std::vector<std::string>& args) {
 
 std::string soak_usage() {
     return "usage: fg-soak [--duration 5m] [--seed N] [--out build/soak] [--faults a,b,...]\n"
-           "               [--gap 4-12] [--hold 1-5] [--cameras 3] [--tmpfs-mib 64]\n"
+           "               [--gap 3-8] [--hold 1-4] [--cameras 3] [--tmpfs-mib 64]\n"
            "Runs firegimbal --sim against a private mosquitto for --duration (90s, 5m, 2h),\n"
            "injecting faults from the seed (printed; --seed N repeats a soak), and writes\n"
            "report.md and report.json to --out. Exit 0: passed, 1: failed, 2: bad usage or\n"
@@ -103,7 +105,9 @@ std::string soak_usage() {
            "serial_silence, serial_garble, serial_stall, camera_off, broker_kill,\n"
            "broker_stop, broker_freeze, disk_full, daemon_kill, daemon_term,\n"
            "credentials_revoked, storage_readonly, root_deleted, serial_removed,\n"
-           "camera_killed (adds the GigE camera GIGE: arv-fake-gv-camera-0.8 on 127.0.0.2).\n"
+           "telemetry_flood, broker_down_restart, term_homing, camera_killed, camera_lossy,\n"
+           "camera_absent_start (the last three add the GigE camera GIGE:\n"
+           "arv-fake-gv-camera-0.8 on 127.0.0.2).\n"
            "docs/reliability.md, Soak.\n";
 }
 

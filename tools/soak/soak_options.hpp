@@ -28,7 +28,8 @@ struct SoakOptions {
 std::chrono::seconds parse_duration(const std::string& text);
 /// "3-8" (seconds, min-max) or "5" (both).
 std::pair<Millis, Millis> parse_seconds_range(const std::string& flag, const std::string& text);
-/// camera_killed is among the faults: the tower gets the fake GigE camera too.
+/// camera_killed, camera_lossy or camera_absent_start is among the faults: the tower gets
+/// the fake GigE camera too.
 bool wants_gige(const SoakOptions& o);
 SoakOptions parse_soak_args(const std::vector<std::string>& args);
 std::string soak_usage();

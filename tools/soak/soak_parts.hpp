@@ -13,12 +13,13 @@
 // password in <dir>/tower.pw, the soak's subscriber as its own user, so the
 // credentials_revoked fault can refuse the tower and keep the subscriber.
 //
-// The GigE camera (camera_killed enabled): arv-fake-gv-camera-0.8 on 127.0.0.2, inside
-// the private network namespace fg-soak enters at start (main.cpp), so no Aravis packet
-// leaves it; the daemon opens it by address (no discovery).
+// The GigE camera (camera_killed, camera_lossy or camera_absent_start enabled):
+// arv-fake-gv-camera-0.8 on 127.0.0.2, inside the private network namespace fg-soak enters at start
+// (main.cpp), so no Aravis packet leaves it; the daemon opens it by address (no discovery).
 //
 // Threads: the driver's thread only.
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -46,6 +47,12 @@ inline constexpr const char* kStationPassword = "station-pw";
 inline constexpr const char* kGigeCamera = "GIGE";
 inline constexpr const char* kGigeAddress = "127.0.0.2";  // in fg-soak's network namespace
 inline constexpr int kKeepaliveS = 5;  // the smallest [mqtt] keepalive_s: a freeze is seen soonest
+// How long the daemon may take to show a fault it must report (a Status a second).
+inline constexpr std::chrono::milliseconds kNoticeTimeout{30000};
+// [homing] wait_s of the soak's tower: term_homing's SIGTERM lands in this wait.
+inline constexpr long long kHomingWaitS = 30;
+// camera_lossy: the fake camera's -r, stream packets lost per thousand.
+inline constexpr int kLostPerThousand = 100;
 
 /// The broker's password file with both logins; returns its path.
 std::filesystem::path write_passwords(const std::filesystem::path& dir);
@@ -65,7 +72,7 @@ struct SoakRun::Parts {
     SoakTower tower;
     ImageLedger ledger;
     ReadOnlyView read_only{root};
-    std::optional<fg::test::FakeCamera> gige;  ///< with camera_killed only
+    std::optional<fg::test::FakeCamera> gige;  ///< with a GigE fault only (wants_gige)
 
     Parts(const SoakOptions& o, std::chrono::steady_clock::time_point epoch)
         : disk(dir.path() / "disk", o.tmpfs_mib << 20),
@@ -95,6 +102,7 @@ struct SoakRun::Parts {
                                                   "tcp://127.0.0.1:" + std::to_string(gate.port()));
         c.cameras(camera_names(o.cameras), 160, 120);
         c.set("mqtt", "keepalive_s", static_cast<long long>(kKeepaliveS));
+        c.set("homing", "wait_s", kHomingWaitS);
         c.set("mqtt", "username", kTower);
         c.set("mqtt", "password_file", pw.string());
         c.set("sim", "control_fifo", (dir.path() / "control").string());

@@ -129,7 +129,13 @@ std::string to_markdown(const SoakReport& r) {
             std::to_string(c.deleted_with_root) + " with the root (" +
             std::to_string(c.deleted_unannounced) + " of these before their CamEvent came)");
     row("reconciliation", c.verdict);
-    row("faults injected", std::to_string(r.faults.size()));
+    std::string missing;
+    for (const auto& kind : r.not_injected)
+        missing += (missing.empty() ? "" : ", ") + kind;
+    row("faults injected",
+        std::to_string(r.faults.size()) +
+            (missing.empty() ? std::string(" (every enabled kind)")
+                             : "; not injected (the soak ended first): " + missing));
     row("largest control-loop latency",
         r.loop_lag_max_ms ? fixed(*r.loop_lag_max_ms) + " ms" : std::string("not reported"));
     row("daemon lifetimes", std::to_string(r.lifetimes.size()));
@@ -189,6 +195,7 @@ Json to_json(const SoakReport& r) {
             {"reconciliation", c.verdict},
             {"loop_lag_max_ms", opt_json(r.loop_lag_max_ms)},
             {"faults", faults},
+            {"not_injected", r.not_injected},
             {"lifetimes", lives},
             {"rules", {{"recovery", r.recovery_rule}, {"rss", r.rss_rule}, {"fds", r.fd_rule}}},
             {"failures", r.failures}};

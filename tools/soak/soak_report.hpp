@@ -41,6 +41,7 @@ struct SoakReport {
     std::string rss_rule, fd_rule, recovery_rule;
     Reconciliation reconciliation;
     std::vector<FaultRecord> faults;
+    std::vector<std::string> not_injected;  ///< enabled kinds the soak ended before
     std::vector<Lifetime> lifetimes;
     std::optional<double> loop_lag_max_ms;  ///< Status `loop.lag_max_ms`, largest seen
     std::vector<std::string> failures;      ///< empty: the soak passed

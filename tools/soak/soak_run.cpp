@@ -1,5 +1,6 @@
 #include "tools/soak/soak_run.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <iostream>
 #include <thread>
@@ -179,7 +180,7 @@ SoakReport SoakRun::run() {
             fail("fault " + std::to_string(faults_.size()) + " (" +
                  std::string(fault_name(done.kind)) + "): no recovery within " +
                  std::to_string(opt_.recovery_timeout.count()) + " s of its clear");
-        check_aftermath(done);
+        check_aftermath();
     }
     wait(milliseconds(std::max<long long>(0, static_cast<long long>((end_s - now_s()) * 1000))));
     drain_and_stop();
@@ -197,10 +198,9 @@ SoakReport SoakRun::report() {
         "Recovery: from the fault's clear (the serial line off, the camera on, the broker back and "
         "reachable, "
         "the ballast deleted, the daemon started again, the password restored, the read-only view "
-        "detached, the root deleted, the serial device re-created, the GigE camera started again) "
-        "to the later of the first "
-        "CamEvent of a "
-        "frame triggered after the clear and the first Status with the serial port open, every "
+        "detached, the root deleted, the serial device re-created, the GigE camera started again "
+        "(without packet loss), the flood off) to the later of the first CamEvent of a frame "
+        "triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +
         std::to_string(opt_.recovery_timeout.count()) + " s fails the soak.";
     r.rss_rule =
@@ -209,6 +209,10 @@ SoakReport SoakRun::report() {
         "that window must not exceed max(4 MiB, 3 x the residuals' standard deviation)";
     r.fd_rule = "for RSS, max(3, 3 x the residuals' standard deviation) for descriptors.";
     r.faults = faults_;
+    for (const auto kind : opt_.schedule.kinds)
+        if (std::none_of(faults_.begin(), faults_.end(),
+                         [kind](const FaultRecord& f) { return f.kind == kind; }))
+            r.not_injected.emplace_back(fault_name(kind));
     r.lifetimes = parts_->tower.lifetimes(kRssRule, kFdRule);
     r.loop_lag_max_ms = loop_lag_max_ms_;
     r.failures = failures_;

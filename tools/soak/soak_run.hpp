@@ -49,10 +49,22 @@ class SoakRun {
     void read_only_fault(std::chrono::milliseconds hold);
     void root_deleted_fault(std::chrono::milliseconds hold);
     void serial_removed_fault(std::chrono::milliseconds hold);
+    void telemetry_flood_fault(std::chrono::milliseconds hold);
     void camera_killed_fault(std::chrono::milliseconds hold);
-    /// After the recovery: what the fault must also have left behind (the refusal in
-    /// Status, the journal and lock back in the recreated root); fails when missing.
-    void check_aftermath(const FaultRecord& done);
+    void camera_lossy_fault(std::chrono::milliseconds hold);
+    void camera_absent_start_fault(std::chrono::milliseconds hold);
+    void broker_down_restart_fault(std::chrono::milliseconds hold);
+    void term_homing_fault(std::chrono::milliseconds hold);
+    /// The broker started again, the soak's subscriber reconnected, the gate opened.
+    void broker_back();
+    /// SIGTERM: the daemon must exit 0 within `timeout`; fails naming `what` if not.
+    void term_daemon(const std::string& what, std::chrono::milliseconds timeout);
+    /// Kills the GigE camera and starts it again losing `lost_per_thousand` stream packets.
+    void restart_gige(int lost_per_thousand, const std::string& what);
+    /// After the recovery: runs the aftermath_ the fault left (what it must also have left
+    /// behind: the refusal in Status, the journal and lock back in the recreated root, a
+    /// reopen), which fails when that is missing and completes the fault's evidence.
+    void check_aftermath();
     /// From now on, each live Status is tested by `shows`; awaited_seen_ says if one did.
     void await_status(std::function<bool(const nlohmann::json&)> shows);
     /// Waits up to kNoticeTimeout for that Status, then stops testing; fails naming
@@ -77,7 +89,7 @@ class SoakRun {
     nlohmann::json last_status_;  ///< the latest live Status (null before the first)
     std::function<bool(const nlohmann::json&)> awaited_;
     bool awaited_seen_ = false;
-    std::string pending_evidence_;  ///< serial_removed: what it showed, for its record
+    std::function<void()> aftermath_;  ///< set by the fault being injected, or empty
     bool daemon_expected_ = false;
     bool broker_down_ = false;
     bool drained_ = false;  ///< a Status: paused, no frame queued, no CamEvent unacknowledged
