@@ -36,7 +36,7 @@ TEST(SoakStartFaults, EachOfTheFiveRecoversWithItsEvidenceAndNoImageIsLost) {
     const std::map<std::string, std::vector<std::string>> expected{
         {"telemetry_flood", {"during the flood: telemetry_lines +"}},
         {"camera_lossy",
-         {"losing 100/1000 packets: reopened", "frames_incomplete + frame_timeouts +",
+         {"losing 100/1000 packets: reopened", "after the reopen: frames_incomplete +",
           "restarted without loss and reopened"}},
         {"broker_down_restart",
          {"SIGTERM in the outage: exit 0; started with the broker down,",
