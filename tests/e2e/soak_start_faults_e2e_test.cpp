@@ -37,7 +37,7 @@ TEST(SoakStartFaults, EachOfTheFiveRecoversWithItsEvidenceAndNoImageIsLost) {
         {"telemetry_flood", {"during the flood: telemetry_lines +"}},
         {"camera_lossy",
          {"losing 100/1000 packets: reopened", "after the reopen: frames_incomplete +",
-          "restarted without loss and reopened"}},
+          "; restarted without loss, after: ", "(the daemon reopened it)"}},
         {"broker_down_restart",
          {"SIGTERM in the outage: exit 0; started with the broker down,",
           "saved before the broker came back"}},

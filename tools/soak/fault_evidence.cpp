@@ -27,13 +27,16 @@ bool shows_refused_login(const nlohmann::json& status, std::int64_t failed_befor
            e->get<std::string>().find("not authorized") != std::string::npos;
 }
 
-std::size_t refused_logins(std::string_view daemon_log) {
-    constexpr std::string_view kRefused = "not authorized) (attempt ";
+std::size_t occurrences(std::string_view text, std::string_view what) {
     std::size_t n = 0;
-    for (auto at = daemon_log.find(kRefused); at != std::string_view::npos;
-         at = daemon_log.find(kRefused, at + kRefused.size()))
+    for (auto at = text.find(what); at != std::string_view::npos;
+         at = text.find(what, at + what.size()))
         ++n;
     return n;
+}
+
+std::size_t refused_logins(std::string_view daemon_log) {
+    return occurrences(daemon_log, "not authorized) (attempt ");
 }
 
 bool shows_read_only_hold(const nlohmann::json& status) {

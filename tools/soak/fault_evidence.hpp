@@ -21,6 +21,8 @@ std::int64_t failed_connects(const nlohmann::json& status);
 /// The refused login shows: connected, failed_connects > `failed_before`, last_error
 /// names "not authorized".
 bool shows_refused_login(const nlohmann::json& status, std::int64_t failed_before);
+/// How often `what` occurs in `text` (not overlapping).
+std::size_t occurrences(std::string_view text, std::string_view what);
 /// How many refused logins the daemon's log shows (it logs each one, with mosquitto 2's
 /// "not authorized").
 std::size_t refused_logins(std::string_view daemon_log);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "tools/soak/fault_evidence.hpp"
 #include "tools/soak/status_fields.hpp"
 
 namespace fg::soak {
@@ -16,12 +17,7 @@ bool shows_homing_wait(const nlohmann::json& status) {
 }
 
 std::size_t homings_cancelled(std::string_view daemon_log) {
-    constexpr std::string_view kCancelled = "homing: cancelled";
-    std::size_t n = 0;
-    for (auto at = daemon_log.find(kCancelled); at != std::string_view::npos;
-         at = daemon_log.find(kCancelled, at + kCancelled.size()))
-        ++n;
-    return n;
+    return occurrences(daemon_log, "homing: cancelled");
 }
 
 std::size_t images_since(const std::set<std::string>& ids, UnixMs since_ms) {

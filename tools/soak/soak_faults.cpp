@@ -61,19 +61,16 @@ void SoakRun::broker_fault(FaultKind kind, milliseconds hold) {
         broker_back();
         return;
     }
-    if (!parts_->subscriber.connected()) {
-        try {
-            parts_->subscriber.connect();
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
-    }
-    parts_->gate.release();
+    reopen_gate();
 }
 
 void SoakRun::broker_back() {
     parts_->broker.start();
     broker_down_ = false;
+    reopen_gate();
+}
+
+void SoakRun::reopen_gate() {
     if (!parts_->subscriber.connected()) {
         try {
             parts_->subscriber.connect();

@@ -23,6 +23,24 @@ void SoakRun::restart_gige(int lost_per_thousand, const std::string& what) {
     }
 }
 
+// After a restart of the GigE camera: its aftermath waits for the daemon's own reopen
+// (online, reopens above `reopens_before`, within 30 s) and completes the evidence.
+void SoakRun::expect_gige_reopen(const std::string& what, std::int64_t reopens_before,
+                                 const std::string& seen) {
+    const std::string cam = kGigeCamera;
+    await_status([cam, reopens_before](const nlohmann::json& s) {
+        return shows_camera_reopened(s, cam, reopens_before);
+    });
+    aftermath_ = [this, what, seen] {
+        expect_awaited(what +
+                       ": no Status with the camera online and more reopens within 30 s of its "
+                       "restart");
+        faults_.back().evidence =
+            seen + ", after: " + std::to_string(camera_reopens(last_status_, kGigeCamera)) +
+            " (the daemon reopened it)";
+    };
+}
+
 // The GigE camera's process SIGKILLed while the tower streams from it (the fake answers
 // nothing from that instant: a pulled cable or a crashed camera). Held for `hold` and
 // until Status shows it offline; then started again at the same address, and the daemon
@@ -40,19 +58,9 @@ void SoakRun::camera_killed_fault(milliseconds hold) {
     wait(hold);
     expect_awaited("camera_killed: no Status with cameras_online." + cam + " false within 30 s");
     restart_gige(0, "camera_killed");
-    const std::string seen = "while dead: cameras_online." + cam + " false, state_reason \"" +
-                             *why + "\"; reopens before: " + std::to_string(reopens_before);
-    await_status([cam, reopens_before](const nlohmann::json& s) {
-        return shows_camera_reopened(s, cam, reopens_before);
-    });
-    aftermath_ = [this, seen] {
-        expect_awaited(
-            "camera_killed: no Status with the camera online and more reopens within 30 s of "
-            "its restart");
-        faults_.back().evidence =
-            seen + ", after: " + std::to_string(camera_reopens(last_status_, kGigeCamera)) +
-            " (the daemon reopened it)";
-    };
+    expect_gige_reopen("camera_killed", reopens_before,
+                       "while dead: cameras_online." + cam + " false, state_reason \"" + *why +
+                           "\"; reopens before: " + std::to_string(reopens_before));
 }
 
 // Incomplete frames: the camera restarted losing a tenth of its stream packets (the
@@ -70,24 +78,17 @@ void SoakRun::camera_lossy_fault(milliseconds hold) {
     });
     restart_gige(kLostPerThousand, "camera_lossy");
     wait(hold);
-    expect_awaited("camera_lossy: no Status with camera_counters." + cam +
-                   ".reopens up and frames incomplete or timed out after the reopen within 30 s "
-                   "of its restart losing packets (" +
-                   lossy->summary() + ")");
+    if (!wait_until([this] { return awaited_seen_; }, kNoticeTimeout))
+        fail("camera_lossy: no Status with camera_counters." + cam +
+             ".reopens up and frames incomplete or timed out after the reopen within 30 s of "
+             "its restart losing packets (" +
+             lossy->summary() + "); log " + parts_->tower.log_path().string());
+    awaited_ = nullptr;
     const std::int64_t reopens_lossy = camera_reopens(last_status_, cam);
-    const std::string seen =
-        "losing " + std::to_string(kLostPerThousand) + "/1000 packets: " + lossy->summary();
     restart_gige(0, "camera_lossy");
-    await_status([cam, reopens_lossy](const nlohmann::json& s) {
-        return shows_camera_reopened(s, cam, reopens_lossy);
-    });
-    aftermath_ = [this, seen] {
-        expect_awaited(
-            "camera_lossy: no Status with the camera online and reopened within 30 s of its "
-            "restart without loss");
-        faults_.back().evidence = seen + "; restarted without loss and reopened (reopens " +
-                                  std::to_string(camera_reopens(last_status_, kGigeCamera)) + ")";
-    };
+    expect_gige_reopen("camera_lossy", reopens_lossy,
+                       "losing " + std::to_string(kLostPerThousand) +
+                           "/1000 packets: " + lossy->summary() + "; restarted without loss");
 }
 
 // The daemon started while the camera is down (a camera powered later than the tower, or

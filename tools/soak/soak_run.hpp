@@ -55,12 +55,17 @@ class SoakRun {
     void camera_absent_start_fault(std::chrono::milliseconds hold);
     void broker_down_restart_fault(std::chrono::milliseconds hold);
     void term_homing_fault(std::chrono::milliseconds hold);
-    /// The broker started again, the soak's subscriber reconnected, the gate opened.
+    /// The broker started again, then reopen_gate().
     void broker_back();
+    /// The soak's subscriber reconnected if it is not, then the gate opened.
+    void reopen_gate();
     /// SIGTERM: the daemon must exit 0 within `timeout`; fails naming `what` if not.
     void term_daemon(const std::string& what, std::chrono::milliseconds timeout);
     /// Kills the GigE camera and starts it again losing `lost_per_thousand` stream packets.
     void restart_gige(int lost_per_thousand, const std::string& what);
+    /// The aftermath of a GigE camera restart: the daemon's own reopen; completes `seen`.
+    void expect_gige_reopen(const std::string& what, std::int64_t reopens_before,
+                            const std::string& seen);
     /// After the recovery: runs the aftermath_ the fault left (what it must also have left
     /// behind: the refusal in Status, the journal and lock back in the recreated root, a
     /// reopen), which fails when that is missing and completes the fault's evidence.
