@@ -8,6 +8,8 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(JXL REQUIRED IMPORTED_TARGET libjxl libjxl_threads)
 # Header-only Boost for core (boost/crc.hpp in the outbox journal codec), fuzz build too.
 find_package(Boost 1.74 REQUIRED)
+# SHA-256 of delivered images (core/sha256): OpenSSL's libcrypto, fuzz build too.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 if(NOT FG_FUZZ_ONLY)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

@@ -9,3 +9,5 @@ target_link_libraries(fg_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgCon
 target_link_libraries(fg_core PRIVATE Boost::headers)
 # fg/build_date.hpp: the default of [clock] earliest (core/config_keys_live.cpp).
 target_link_libraries(fg_core PRIVATE fg_version)
+# core/sha256.cpp: OpenSSL's EVP digest (the whole-file hash of image delivery).
+target_link_libraries(fg_core PRIVATE OpenSSL::Crypto)
