@@ -52,6 +52,11 @@ void CaptureDriver::reconfigure(CycleSettings settings, HealthSettings health) {
     if (running_) execute(actions);
 }
 
+void CaptureDriver::break_rest() {
+    const Actions actions = cycle_.break_rest(Clock::now());
+    if (running_) execute(actions);
+}
+
 void CaptureDriver::set_homing_hold(bool held) {
     homing_hold_ = held;
     update_hold();

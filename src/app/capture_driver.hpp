@@ -67,6 +67,9 @@ class CaptureDriver {
     /// A hold the daemon decides ("no camera online"); empty releases it. Works
     /// before start(). hold_reason() names homing and faults first.
     void set_daemon_hold(std::string reason);
+    /// A motor command sent past the cycle (an operator's raw line) or the serial port
+    /// opened or closed: the gimbal's rest must be proven again (core/rest_watch.hpp).
+    void break_rest();
     void stop();
 
     const CaptureCycle& cycle() const { return cycle_; }

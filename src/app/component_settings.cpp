@@ -15,6 +15,7 @@ CycleSettings cycle_settings(const Config& c) {
     s.stationary_is_moving = c.motion.stationary_is_moving;
     s.heading_tolerance_deg = c.motion.heading_tolerance_deg;
     s.arrival_tolerance_deg = c.motion.arrival_tolerance_deg;
+    s.reuse_rest = c.motion.reuse_rest;
     s.stable_samples = c.motion.stable_samples;
     s.stop_delay = Millis(c.motion.stop_delay_ms);
     s.stop_timeout = ms_from_seconds(c.motion.stop_timeout_s);

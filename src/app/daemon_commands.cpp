@@ -91,6 +91,7 @@ CommandResult Daemon::run_command(const op::Raw& c) {
         const std::string line = encode_command(cmd::Raw{c.line});
         spdlog::info("raw command to the motor controller: '{}'", line);
         if (auto error = serial_->send(line)) return CommandResult::failure(*error);
+        capture_->break_rest();  // the gimbal may move: the next cycle stops it again
     } catch (const std::invalid_argument& e) {
         return CommandResult::failure(e.what());
     }

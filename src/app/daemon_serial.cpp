@@ -38,6 +38,8 @@ void Daemon::on_overlong_line() {
 
 void Daemon::on_serial_state(bool open, const std::string& reason) {
     serial_open_ = open;
+    // A reopened port may be a restarted or another controller: prove the rest again.
+    if (capture_) capture_->break_rest();
     service_->part_answered("serial");
     if (open) {
         spdlog::info("serial: {} open", serial_device_);

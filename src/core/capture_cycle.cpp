@@ -5,7 +5,6 @@
 
 #include "core/cycle_messages.hpp"
 #include "core/heading.hpp"
-#include "core/heading_spread.hpp"
 #include "core/stationary_rule.hpp"
 
 namespace fg {
@@ -28,6 +27,7 @@ Actions CaptureCycle::start(ControlMode mode, std::optional<double> target_deg, 
 Actions CaptureCycle::on_telemetry(const MotorTelemetry& t, TimePoint now) {
     Actions out;
     last_ = t;
+    rest_.on_line(t, now, s_);  // before advance(): a line may break the rest a cycle reuses
     const bool stopping_before = phase_ == Phase::Stopping;
     const std::uint64_t requests_before = requests_;
     advance(now, out);
@@ -66,93 +66,6 @@ Actions CaptureCycle::on_camera_gone(const std::string& camera, TimePoint now) {
     return on_tick(now);
 }
 
-Actions CaptureCycle::set_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now) {
-    Actions out;
-    advance(now, out);  // settle whatever was already due under the old mode
-    change_mode(mode, target_deg, now, out);
-    return out;
-}
-
-void CaptureCycle::change_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now,
-                               Actions& out) {
-    assert(!target_deg || (*target_deg >= 0.0 && *target_deg < 360.0));
-    const bool target_changed = target_deg && (!target_ || *target_deg != *target_);
-    if (target_deg) target_ = *target_deg;
-    const bool changed = mode != mode_ || (mode == ControlMode::Point && target_changed);
-    mode_ = mode;
-    if (!started_ || !changed) return;
-    // An operator pointed the gimbal: back to the sweep after resume_after (if set).
-    if (mode_ == ControlMode::Point && s_.resume_after.count() > 0) {
-        resume_at_ = now + s_.resume_after;
-    } else {
-        resume_at_.reset();
-    }
-
-    const bool run = mode_ != ControlMode::Pause;
-    switch (phase_) {
-        case Phase::Waiting:
-            next_start_ = run ? std::optional<TimePoint>(now) : std::nullopt;
-            break;
-        case Phase::Stopping:
-            abort_cycle("interrupted before the gimbal stopped: control changed to " +
-                            describe_mode(mode_, target_),
-                        out);
-            next_start_ = run ? std::optional<TimePoint>(now) : std::nullopt;
-            run_next_at_once_ = false;  // the new cycle is the one a capture asked for
-            break;
-        case Phase::Triggering:
-        case Phase::Collecting:
-            run_next_at_once_ = run;  // the sequence and its kept frames complete first
-            break;
-    }
-    advance(now, out);
-}
-
-Actions CaptureCycle::set_encoder_backlog(bool over, TimePoint now) {
-    backlog_.set_over(over, now);
-    return on_tick(now);
-}
-
-Actions CaptureCycle::set_hold(bool held, const std::string& reason, TimePoint now) {
-    Actions out;
-    advance(now, out);
-    if (held == held_) return out;
-    held_ = held;
-    // Collecting: the frames were taken before the hold and the cycle moves nothing.
-    if (held && phase_ != Phase::Waiting && phase_ != Phase::Collecting) {
-        abort_cycle("capture held: " + reason, out);
-        run_next_at_once_ = false;
-        next_start_ = now;  // due at once when released
-    } else if (!held && started_ && mode_ != ControlMode::Pause) {
-        next_start_ = now;
-    }
-    advance(now, out);
-    return out;
-}
-
-std::optional<double> CaptureCycle::goal() const {
-    if (mode_ == ControlMode::Point) return target_;
-    if (mode_ == ControlMode::Sweep) return plan_.heading();
-    return std::nullopt;  // pause
-}
-
-bool CaptureCycle::resume_due(TimePoint now) const {
-    return started_ && mode_ == ControlMode::Point && resume_at_ && now >= *resume_at_;
-}
-
-Actions CaptureCycle::capture_now(TimePoint now) {
-    Actions out;
-    advance(now, out);
-    if (!started_) return out;
-    if (phase_ == Phase::Waiting) {
-        next_start_ = now;
-    } else {
-        run_next_at_once_ = true;
-    }
-    advance(now, out);
-    return out;
-}
-
 std::optional<TimePoint> CaptureCycle::next_deadline() const {
     if (!started_) return std::nullopt;
     const std::optional<TimePoint> resume = mode_ == ControlMode::Point ? resume_at_ : std::nullopt;
@@ -164,6 +77,8 @@ std::optional<TimePoint> CaptureCycle::next_deadline() const {
             // A due cycle waiting for the encoders: until the wait's bound.
             return or_resume(backlog_.deadline().value_or(*next_start_));
         case Phase::Stopping: {
+            // A reused rest waits for a line; without one by then, it sends the stop.
+            if (reusing_) return or_resume(rest_.expiry(s_));
             // Until stop_delay has been checked once, its expiry may start the
             // triggers; after that only telemetry or the timeout can change anything.
             const TimePoint delay_at = stop_requested_ + s_.stop_delay;
@@ -224,28 +139,6 @@ bool CaptureCycle::try_start(TimePoint now, Actions& out) {
     return true;
 }
 
-Actions CaptureCycle::reconfigure(CycleSettings settings, TimePoint now) {
-    pending_ = validated_cycle_settings(settings);  // throws before anything changed
-    if (phase_ == Phase::Waiting) {
-        apply_pending();
-        // The interval is start to start: re-time the waiting cycle with the new one.
-        if (next_start_ && cycle_ > 0 && !run_next_at_once_)
-            next_start_ = std::max(now, cycle_started_ + s_.interval);
-    }
-    return on_tick(now);
-}
-
-void CaptureCycle::apply_pending() {
-    if (!pending_) return;
-    if (!(pending_->plan == s_.plan)) {
-        plan_ = SweepPlan(pending_->plan);
-        arrived_at_.reset();
-    }
-    if (pending_->backlog_wait != s_.backlog_wait) backlog_ = BacklogWait(pending_->backlog_wait);
-    s_ = std::move(*pending_);
-    pending_.reset();
-}
-
 void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
     apply_pending();
     ++cycle_;
@@ -260,22 +153,36 @@ void CaptureCycle::begin_cycle(TimePoint now, Actions& out) {
     switch (mode_) {
         case ControlMode::Sweep:
             if (const auto h = plan_.heading()) {
-                send_first_leg(*h, out);
+                request_stop(*h, now, out);
             } else {
+                rest_.reset();
                 out.emplace_back(action::SendCommand{cmd::Stop{}});
             }
             break;
         case ControlMode::Point:
             // Never given a target: hold where the gimbal is, and keep holding there.
             if (!target_) target_ = normalize_heading(last_->hdg);
-            send_first_leg(*target_, out);
+            request_stop(*target_, now, out);
             break;
         case ControlMode::Pause:
             break;  // capture_now: shoot where it stands
     }
 }
 
+// Rest reuse (core/rest_watch.hpp): still at this heading since the last verdict, with
+// no command sent since, the cycle asks for no stop and waits for one fresh line only.
+void CaptureCycle::request_stop(double goal, TimePoint now, Actions& out) {
+    const double at = normalize_heading(goal);
+    if (s_.reuse_rest && rest_.holds(at, now, s_)) {
+        reusing_ = true;
+        legs_.push_back(at);
+        return;
+    }
+    send_first_leg(goal, out);
+}
+
 void CaptureCycle::send_first_leg(double goal, Actions& out) {
+    rest_.reset();  // a motor command: whatever was proven before it is not
     const double from = last_ ? last_->hdg : goal;
     for (double h : route(from, goal, s_.travel))
         legs_.push_back(h);
@@ -286,6 +193,7 @@ void CaptureCycle::send_first_leg(double goal, Actions& out) {
 // which is a new stop request with its own delay and timeout.
 bool CaptureCycle::next_leg(TimePoint now, Actions& out) {
     legs_.pop_front();
+    rest_.reset();
     stop_requested_ = now;
     samples_.clear();
     ++requests_;
@@ -294,6 +202,7 @@ bool CaptureCycle::next_leg(TimePoint now, Actions& out) {
 }
 
 bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
+    if (reusing_) return check_rest(now, out);
     if (now >= stop_requested_ + s_.stop_timeout) {
         abort_cycle(
             stop_timeout_reason(s_.stop_timeout, samples_.empty(), last_, commanded_heading()), out,
@@ -307,6 +216,30 @@ bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
     }
     if (now < stop_requested_ + s_.stop_delay || !stationary()) return false;
     if (legs_.size() > 1) return next_leg(now, out);
+    if (const auto at = commanded_heading()) {
+        rest_.at_rest(*at, samples_.back(), now);
+    } else {
+        rest_.reset();  // after `p` the daemon does not know where the gimbal should be
+    }
+    return begin_triggers(now);
+}
+
+// A reused rest: the first fresh line that keeps it starts the triggers; a line that
+// broke it, a break_rest() or telemetry silent for stop_timeout sends the stop after all.
+bool CaptureCycle::check_rest(TimePoint now, Actions& out) {
+    const double goal = legs_.front();
+    if (rest_.holds(goal, now, s_)) return rest_.fresh() && begin_triggers(now);
+    reusing_ = false;
+    legs_.clear();
+    stop_requested_ = now;
+    samples_.clear();
+    ++requests_;
+    send_first_leg(goal, out);
+    return true;
+}
+
+bool CaptureCycle::begin_triggers(TimePoint now) {
+    reusing_ = false;
     if (cycle_mode_ == ControlMode::Sweep && plan_.capture() == 0) arrived_at_ = now;
     phase_ = Phase::Triggering;
     next_trigger_index_ = 0;
@@ -332,6 +265,7 @@ bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
     tag.heading_deg = last_ ? last_->hdg : 0.0;
     out.emplace_back(action::Trigger{tag});
     if (tag.keep) {
+        rest_.kept_triggered();
         phase_ = Phase::Collecting;
         kept_.begin(cycle_, now, s_.kept_frame_wait);
     } else {
@@ -353,7 +287,8 @@ bool CaptureCycle::check_collected(TimePoint now, Actions& out) {
 Actions CaptureCycle::on_send_failed(const std::string& reason, TimePoint now) {
     Actions out;
     advance(now, out);
-    if (phase_ != Phase::Stopping) return out;  // nothing of this cycle waits on the move
+    // Nothing of this cycle waits on a move (a reused rest sent none).
+    if (phase_ != Phase::Stopping || reusing_) return out;
     abort_cycle("motor command not sent: " + reason, out);
     end_cycle(now);
     // Never at once: the port stays closed for a while, and a retry loop would spin.
@@ -367,6 +302,8 @@ void CaptureCycle::abort_cycle(std::string reason, Actions& out, bool stop_timeo
     phase_ = Phase::Waiting;
     samples_.clear();
     legs_.clear();
+    reusing_ = false;
+    rest_.reset();
 }
 
 // After a kept frame: the plan moves on (the next stop no sooner than the dwell after
@@ -384,6 +321,7 @@ TimePoint CaptureCycle::due_after_capture(TimePoint now) {
 // Schedules the next cycle after one finished or timed out.
 void CaptureCycle::end_cycle(TimePoint now, std::optional<TimePoint> due) {
     phase_ = Phase::Waiting;
+    reusing_ = false;
     samples_.clear();
     legs_.clear();
     if (run_next_at_once_) {

@@ -23,7 +23,9 @@
 // headings received after the stop request lie within heading_tolerance_deg
 // (circularly), a kd leg's gimbal rests within arrival_tolerance_deg of the
 // commanded heading, and at least stop_delay_ms have passed since the stop request
-// (core/stationary_rule.hpp).
+// (core/stationary_rule.hpp). A cycle at the heading of the last one, with the gimbal
+// provably at rest since (core/rest_watch.hpp), sends no stop request and triggers on
+// the next telemetry line that still holds the rest ([motion] reuse_rest).
 // docs/capture-cycle.md has the full rules and a timeline.
 //
 // Threading: not thread-safe and never calls back; the app's control thread owns
@@ -41,6 +43,7 @@
 #include "core/frame.hpp"
 #include "core/kept_frame_wait.hpp"
 #include "core/motor_command.hpp"
+#include "core/rest_watch.hpp"
 #include "core/sweep_plan.hpp"
 #include "core/sweep_plan_travel.hpp"
 #include "core/telemetry.hpp"
@@ -120,6 +123,12 @@ class CaptureCycle {
     /// the plan are kept. Release (false): the next cycle starts at once (unless paused).
     Actions set_hold(bool held, const std::string& reason, TimePoint now);
 
+    /// A motor command the cycle did not send (an operator's raw line, homing) or a serial
+    /// reopen: the gimbal's rest is not proven any more (docs/capture-cycle.md, Rest
+    /// reuse), and the next cycle, or one waiting on the rest, sends its stop request.
+    Actions break_rest(TimePoint now);
+    const RestWatch& rest() const { return rest_; }
+
     /// Live reload (SIGHUP): `settings` apply from the next cycle on (now, when none
     /// runs); a changed sweep plan starts again at its first stop. Throws like the
     /// constructor, before changing anything.
@@ -145,10 +154,13 @@ class CaptureCycle {
     void change_mode(ControlMode mode, std::optional<double> target_deg, TimePoint now,
                      Actions& out);
     bool resume_due(TimePoint now) const;
+    void request_stop(double goal, TimePoint now, Actions& out);
     void send_first_leg(double goal, Actions& out);
     bool next_leg(TimePoint now, Actions& out);
     bool try_start(TimePoint now, Actions& out);
     bool check_stop(TimePoint now, Actions& out);
+    bool check_rest(TimePoint now, Actions& out);
+    bool begin_triggers(TimePoint now);
     bool fire_due_trigger(TimePoint now, Actions& out);
     bool check_collected(TimePoint now, Actions& out);
     void begin_cycle(TimePoint now, Actions& out);
@@ -184,6 +196,8 @@ class CaptureCycle {
     std::optional<TimePoint> arrived_at_;   // first rest at the current plan stop (dwell)
     KeptFrameWait kept_;                    // Collecting: the kept frames still awaited
     BacklogWait backlog_;                   // Waiting: a due cycle held by the encoders
+    RestWatch rest_;                        // whether the gimbal provably stayed at rest
+    bool reusing_ = false;                  // Stopping without a stop request (rest reuse)
     std::optional<CycleSettings> pending_;  // reconfigure() mid-cycle: for the next one
     void apply_pending();
 };

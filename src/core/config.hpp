@@ -77,6 +77,7 @@ struct Config {
         double limit_min_deg = 0.0;  ///< [motion] limit_min_deg: limited arc start, deg [0, 360), 0
         double limit_max_deg =
             0.0;  ///< [motion] limit_max_deg: limited arc end (clockwise), deg [0, 360), 0
+        bool reuse_rest = true;  ///< [motion] reuse_rest: no new stop while provably at rest
     } motion;
 
     /// The automatic sweep (docs/operations.md).

@@ -10,6 +10,13 @@ std::vector<GlobalKey> motion_arrival_keys() {
                          "a kd move counts as arrived only within this of its heading"},
                         {0.01, 180},
                         [](Config& c) -> double& { return c.motion.arrival_tolerance_deg; }),
+        enum_key<Config>(
+            {"motion", "reuse_rest", "",
+             "a cycle at the previous cycle's kd heading, the gimbal provably at "
+             "rest since (no command, every line still), sends no new stop and "
+             "triggers on the next still line (docs/capture-cycle.md)"},
+            std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
+            [](Config& c) -> bool& { return c.motion.reuse_rest; }, "true"),
     };
 }
 

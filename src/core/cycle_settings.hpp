@@ -37,6 +37,10 @@ struct CycleSettings {
     Millis kept_frame_wait{0};
     /// Longest wait of a due cycle for the encoder backlog; 0 = never wait.
     Millis backlog_wait{0};
+    /// Rest reuse (core/rest_watch.hpp): a cycle at the last one's heading, the gimbal
+    /// provably at rest since, sends no new stop. Off here (the unit tests' cycle is
+    /// DESIGN 2.4's); the daemon's default comes from [motion] reuse_rest, which is on.
+    bool reuse_rest = false;
 };
 
 /// stop_delay is raised to at least this (DESIGN.md 2.3: never trigger sooner).

@@ -101,6 +101,7 @@ const std::vector<BadValue> kBadValues = {
     {"motion", "stable_samples", "0"},
     {"motion", "stop_delay_ms", "99"},
     {"motion", "stop_timeout_s", "0.4"},
+    {"motion", "reuse_rest", "yes"},
     {"capture", "interval_s", "86401"},
     {"capture", "settle_frames", "101"},
     {"capture", "trigger_spacing_ms", "-1"},
