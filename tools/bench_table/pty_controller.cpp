@@ -44,7 +44,6 @@ void PtyController::read_commands(SteadyClock::time_point now) {
             partial_.erase(0, nl + 1);
             if (!command) continue;
             moving_until_ = now + moving_for_;
-            announce_stationary_ = true;
             const std::lock_guard lock(mutex_);
             ++commands_;
         }
@@ -68,11 +67,9 @@ void PtyController::run(std::stop_token stop) {
         t.is_moving = moving ? 0 : 1;
         t.control_status = moving ? 1 : 0;
         const std::string line = format_telemetry(t) + "\r\n";
-        const bool first = !moving && announce_stationary_;
         const std::int64_t written_at = unix_now_us();
         pty_.write_or_drop(line);
-        if (first) {
-            announce_stationary_ = false;
+        if (!moving) {
             const std::lock_guard lock(mutex_);
             writes_.push_back(written_at);
         }

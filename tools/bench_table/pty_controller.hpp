@@ -8,8 +8,10 @@
 // daemon sends (`p`, `kd<h>`) starts a "moving" stretch of `moving_for` (is_moving = 0),
 // then the lines say stationary again (is_moving = 1, the default polarity). With
 // moving_for longer than [motion] stop_delay_ms and at least stable_samples lines in it,
-// the first stationary line after a command is the one that completes the rule; its write
-// time (Unix us) is recorded.
+// the first stationary line after a command is the one that completes the rule; with
+// [motion] reuse_rest a cycle that sends no command triggers on the first stationary line
+// after the previous kept trigger. So the write time (Unix us) of every stationary line is
+// recorded, and each trigger is matched to the latest one before it.
 //
 // Threads: one thread of its own; stationary_writes() from any thread.
 
@@ -34,7 +36,7 @@ class PtyController {
 
     /// What the daemon opens as [serial] device.
     const std::string& device() const { return pty_.slave_path(); }
-    /// Unix us of each first-stationary line after a command, oldest first.
+    /// Unix us of each stationary line, oldest first.
     std::vector<std::int64_t> stationary_writes() const;
     std::uint64_t commands() const;
 
@@ -47,7 +49,6 @@ class PtyController {
     std::chrono::milliseconds period_;
     std::chrono::milliseconds moving_for_;
     std::chrono::steady_clock::time_point moving_until_{};
-    bool announce_stationary_ = false;  // the next stationary line is a first one
     std::string partial_;
     mutable std::mutex mutex_;
     std::vector<std::int64_t> writes_;
@@ -55,7 +56,7 @@ class PtyController {
     std::jthread thread_;
 };
 
-/// The latency of each trigger (Unix us) after the latest first-stationary line written at
+/// The latency of each trigger (Unix us) after the latest stationary line written at
 /// or before it, in ms; triggers with no such line are skipped.
 std::vector<double> reaction_latencies_ms(const std::vector<std::int64_t>& line_writes_us,
                                           const std::vector<std::int64_t>& triggers_us);
