@@ -64,6 +64,11 @@ void Daemon::start() {
             }});
     }
     arm_status_timer();
+    // Paused and no cycle running (a `capture` in pause mode runs one): the slow probe.
+    loop_lag_.set_idle([this] {
+        const CaptureCycle& c = capture_->cycle();
+        return c.mode() == ControlMode::Pause && c.phase() == CaptureCycle::Phase::Waiting;
+    });
     loop_lag_.start();
     retention_->request_sweep();  // the free-space gauge and the limits, at once
     arm_retention_timer();
