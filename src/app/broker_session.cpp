@@ -96,7 +96,7 @@ void BrokerSession::start() {
 
 void BrokerSession::publish_event(CamEvent event) {
     event.seq = outbox_.next_seq();
-    event.id = tower_ + "/" + event.file;
+    event.id = event_id(tower_, event.file);
     const std::string topic = topic_for(tower_, "CamEvent");
     std::string payload = to_json(event);
     const std::uint64_t seq = outbox_.push(topic, payload);
@@ -145,6 +145,14 @@ void BrokerSession::publish_direct(const std::string& leaf, const std::string& p
     link_->publish(topic_for(tower_, leaf), payload, qos, retain);
 }
 
+bool BrokerSession::publish_preview(const std::string& camera, const std::string& payload,
+                                    int qos) {
+    if (!link_->connected()) return false;
+    preview_ids_.insert(
+        link_->publish(topic_for(tower_, "Preview/" + camera), payload, qos, false));
+    return true;
+}
+
 // Sends queued CamEvents in order while the in-flight window allows.
 void BrokerSession::pump() {
     if (!link_->connected()) return;
@@ -169,6 +177,10 @@ void BrokerSession::on_connected() {
 }
 
 void BrokerSession::on_delivered(std::uint64_t id) {
+    if (preview_ids_.erase(id) != 0) {
+        ++previews_sent_;
+        return;
+    }
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;  // a Status publish, or stale
     if (outbox_.acknowledge(it->second)) {
@@ -183,6 +195,11 @@ void BrokerSession::on_delivered(std::uint64_t id) {
 }
 
 void BrokerSession::on_failed(std::uint64_t id, const std::string& reason) {
+    if (preview_ids_.erase(id) != 0) {  // best effort: never resent
+        ++previews_lost_;
+        spdlog::debug("mqtt: a preview was not sent ({})", reason);
+        return;
+    }
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;
     spdlog::debug("mqtt: CamEvent {} not delivered ({}), will resend", it->second, reason);

@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/config.hpp"
 #include "core/messages.hpp"
@@ -59,6 +60,10 @@ class BrokerSession {
     void publish_status(const std::string& json);
     /// A message that needs no outbox (an ack, a reply): sent now if connected, else dropped.
     void publish_direct(const std::string& leaf, const std::string& payload, int qos, bool retain);
+    /// Issue 14: a preview on Preview/<camera>, best effort and never through the outbox (a
+    /// broker outage must not queue megabytes): false, and nothing sent, while disconnected.
+    /// The link's outcome is counted in previews_sent() / previews_lost().
+    bool publish_preview(const std::string& camera, const std::string& payload, int qos);
     /// Calls `done` once every CamEvent is acknowledged, or after `max_wait`.
     void flush_then(std::chrono::milliseconds max_wait, std::function<void()> done);
     /// Publishes `offline` and disconnects (bounded wait).
@@ -69,6 +74,8 @@ class BrokerSession {
     std::uint64_t events_published() const { return events_published_; }
     std::uint64_t events_dropped() const { return outbox_.dropped(); }
     BrokerState broker_state() const { return state_; }
+    std::uint64_t previews_sent() const { return previews_sent_; }  ///< the link reported sent
+    std::uint64_t previews_lost() const { return previews_lost_; }  ///< the link reported failed
     /// The outbox journal (start-up reconcile reads and extends its per-camera watermarks).
     OutboxStore& journal() { return *store_; }
     /// The journal file was lost (OutboxStore::lost()): writes the outbox there again.
@@ -98,6 +105,9 @@ class BrokerSession {
     std::unordered_map<std::uint64_t, std::uint64_t> seq_by_publish_id_;
     std::unordered_map<std::uint64_t, std::string> file_by_seq_;  ///< CamEvents in the outbox
     std::uint64_t events_published_ = 0;
+    std::unordered_set<std::uint64_t> preview_ids_;  ///< previews the link has not settled
+    std::uint64_t previews_sent_ = 0;
+    std::uint64_t previews_lost_ = 0;
     BrokerState state_;
     bool ever_connected_ = false;
     std::function<void()> flushed_;

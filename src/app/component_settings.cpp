@@ -75,6 +75,12 @@ std::vector<CameraConfig> cameras_to_run(const Config& c, bool sim) {
     return v;
 }
 
+PreviewSettings preview_settings(const Config& c) {
+    return PreviewSettings{c.delivery.mode == DeliveryMode::Preview,
+                           static_cast<std::uint32_t>(c.delivery.preview_px),
+                           c.delivery.preview_distance};
+}
+
 RetentionLimits retention_limits(const Config& c) {
     constexpr std::uint64_t kMiB = 1024 * 1024;
     return {static_cast<std::uint64_t>(c.storage.max_total_mb) * kMiB,

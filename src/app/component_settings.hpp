@@ -12,6 +12,7 @@
 #include "core/retention_policy.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/mqtt_link.hpp"
+#include "io/preview_encoder.hpp"
 #include "io/serial_link.hpp"
 
 namespace fg {
@@ -27,6 +28,8 @@ SerialSettings serial_settings(const Config& c, const std::string& device);
 EncoderPoolSettings encoder_pool_settings(const Config& c, const std::string& demo_file);
 /// [storage] max_total_mb, min_free_mb, max_age_days in bytes and ms (io/storage_retention).
 RetentionLimits retention_limits(const Config& c);
+/// [delivery] mode, preview_px, preview_distance (io/preview_encoder).
+PreviewSettings preview_settings(const Config& c);
 
 /// [mqtt] and [tower] name: the broker link, its topics and its client id.
 MqttSettings mqtt_link_settings(const Config& c);

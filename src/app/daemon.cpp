@@ -137,7 +137,25 @@ void Daemon::on_saved(const SavedFrame& s) {
     e.clock_trusted = s.clock_trusted;
     if (!s.warning.empty()) record_error("camera " + s.camera + ": saved, but " + s.warning);
     spdlog::debug("saved {} ({} bytes, heading {})", s.relative_path, s.bytes, e.heading);
+    e.preview = send_preview(s);  // first: a station sees the preview with or before the event
     broker_->publish_event(e);
+}
+
+bool Daemon::send_preview(const SavedFrame& s) {
+    if (!s.preview_error.empty()) {
+        ++counters_.previews_failed;
+        record_error("camera " + s.camera + ": no preview of " + s.relative_path + ": " +
+                     s.preview_error);
+        return false;
+    }
+    if (s.preview.empty()) return false;  // mode = none
+    if (!broker_->publish_preview(s.camera, s.preview, opt_.config.delivery.preview_qos)) {
+        ++counters_.previews_failed;  // best effort: never queued while the broker is away
+        spdlog::debug("preview of {} not sent: broker not connected", s.relative_path);
+        return false;
+    }
+    spdlog::debug("preview of {}: {} bytes", s.relative_path, s.preview.size());
+    return true;
 }
 
 void Daemon::on_encode_failed(const std::string& camera, const std::string& error) {
@@ -198,6 +216,8 @@ StatusReport Daemon::status() const {
     s.counters.images_deleted = st.images_deleted;
     s.counters.bytes_deleted = st.bytes_deleted;
     s.counters.undelivered_deleted = st.undelivered_deleted;
+    s.counters.previews_sent = broker_->previews_sent();
+    s.counters.previews_failed = counters_.previews_failed + broker_->previews_lost();
     constexpr double kMiB = 1024.0 * 1024.0;
     s.storage.used_mb = std::round(static_cast<double>(st.used_bytes) / kMiB * 100.0) / 100.0;
     if (st.free_bytes)

@@ -40,6 +40,7 @@
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/instance_lock.hpp"
+#include "io/preview_encoder.hpp"
 #include "io/saved_file_scan.hpp"
 #include "io/serial_link.hpp"
 #include "io/storage_retention.hpp"
@@ -103,6 +104,8 @@ class Daemon {
     void on_frame(Frame frame);
     void on_camera_state(const std::string& camera, bool online, const std::string& reason);
     void on_saved(const SavedFrame& saved);
+    /// [delivery] mode = preview: publishes the frame's preview; true when it was sent.
+    bool send_preview(const SavedFrame& saved);
     void on_encode_failed(const std::string& camera, const std::string& error);
     void on_control(const std::string& leaf, const std::string& payload, bool retained);
     /// Carries out what the operator policy decided.
@@ -163,8 +166,9 @@ class Daemon {
     /// filesystem writable again. Control thread.
     bool read_only_ = false;
     int sweeps_while_read_only_ = 0;
-    bool storage_checked_ = false;           ///< the first sweep (the min_free warning) is done
-    std::unique_ptr<FrameDisplay> display_;  // --display; before pool_: outlives its workers
+    bool storage_checked_ = false;             ///< the first sweep (the min_free warning) is done
+    std::unique_ptr<FrameDisplay> display_;    // --display; before pool_: outlives its workers
+    std::unique_ptr<PreviewEncoder> preview_;  // issue 14; before pool_: its workers call it
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic

@@ -95,6 +95,8 @@ void Daemon::build_encoder_pool() {
     // Threads: every handler runs on an encoder worker; they only post, or call the
     // thread-safe retention (which deletes on this worker, not on the control thread).
     StorageRetention* retention = retention_.get();
+    preview_ =
+        std::make_unique<PreviewEncoder>(opt_.config.tower.name, preview_settings(opt_.config));
     pool_ = std::make_unique<EncoderPool>(
         encoder_pool_settings(opt_.config, opt_.demo ? opt_.demo_file : std::string()),
         EncoderPool::Handlers{
@@ -111,7 +113,10 @@ void Daemon::build_encoder_pool() {
                 if (err == ENOSPC || err == EDQUOT)
                     boost::asio::post(io_, [this, bytes] { on_disk_full(bytes); });
                 if (err == EROFS) boost::asio::post(io_, [this] { on_storage_read_only(); });
-            }});
+            },
+            // After the full file is saved, before it is reported: the CamEvent says
+            // whether a preview exists (docs/delivery.md, "Order").
+            [p = preview_.get()](const Frame& f, SavedFrame& s) { p->attach(f, s); }});
 }
 
 void Daemon::build_broker() {

@@ -132,6 +132,7 @@ void Daemon::apply_live(const Config& next) {
     capture_->reconfigure(cycle_settings(next), health_settings(next));
     capture_->set_rehome_on_recovery(next.health.rehome_on_recovery);
     pool_->set_jxl(encoder_pool_settings(next, {}).jxl);
+    preview_->set(preview_settings(next));  // [delivery]; the QoS is read per publish
     if (retention_) retention_->set_limits(retention_limits(next));
     spdlog::default_logger()->set_level(spdlog::level::from_str(next.log.level));
     clock_settings_ = clock_settings(next);

@@ -24,6 +24,10 @@ enum class CameraAuto { Off, Once, Continuous };
 /// [jxl] encoder: which JPEG XL encoder writes the frames (docs/encoding.md).
 enum class JxlEncoderChoice { Auto, Fast, Libjxl };
 
+/// [delivery] mode: what the tower sends of each saved image besides its CamEvent
+/// (docs/delivery.md). `full` (chunked files) is a later step of issue 14.
+enum class DeliveryMode { None, Preview };
+
 struct CameraConfig {
     std::string name;                      ///< from [camera.NAME]: RGB, ACR, NIR, ...
     std::optional<CameraBackend> backend;  ///< backend = sim|aravis; unset: sim under --sim
@@ -187,6 +191,13 @@ struct Config {
     struct Metrics {
         std::string textfile;  ///< [metrics] textfile: path; empty = off
     } metrics;
+    // Issue 14 (core/config_keys_delivery.cpp, docs/delivery.md).
+    struct Delivery {
+        DeliveryMode mode = DeliveryMode::None;  ///< [delivery] mode: none|preview, none
+        int preview_px = 640;           ///< [delivery] preview_px: long side, px [32, 4096], 640
+        double preview_distance = 2.0;  ///< [delivery] preview_distance: [0.1, 25], 2
+        int preview_qos = 0;            ///< [delivery] preview_qos: 0|1, 0
+    } delivery;
     struct Log {
         std::string level = "info";  ///< [log] level: trace|debug|info|warn|error|critical|off
     } log;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config_key_kinds.hpp"
+#include "core/config_keys_delivery.hpp"
 #include "core/config_keys_live.hpp"
 #include "core/config_keys_motion.hpp"
 #include "core/config_keys_sim_control.hpp"
@@ -257,6 +258,7 @@ std::vector<GlobalKey> build_global_keys() {
         all.insert(all.end(), part.begin(), part.end());
     insert_after_section(all, "storage", storage_retention_keys());
     insert_after_section(all, "motion", motion_arrival_keys());
+    insert_after_section(all, "mqtt", delivery_keys());
     return all;
 }
 

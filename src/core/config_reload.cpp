@@ -119,11 +119,22 @@ std::vector<Row> mqtt_sim_live_rows() {
     };
 }
 
+// Issue 14: the encoder workers read the preview settings per frame, the control thread
+// the QoS per publish, so every [delivery] key applies live.
+std::vector<Row> delivery_rows() {
+    return {
+        FG_ROW(delivery, mode, delivery.mode, Live),
+        FG_ROW(delivery, preview_px, delivery.preview_px, Live),
+        FG_ROW(delivery, preview_distance, delivery.preview_distance, Live),
+        FG_ROW(delivery, preview_qos, delivery.preview_qos, Live),
+    };
+}
+
 const std::vector<Row>& rows() {
     static const std::vector<Row> table = [] {
         std::vector<Row> all;
         for (auto part : {tower_serial_motion_capture_rows(), storage_jxl_sweep_health_rows(),
-                          mqtt_sim_live_rows()})
+                          mqtt_sim_live_rows(), delivery_rows()})
             all.insert(all.end(), part.begin(), part.end());
         return all;
     }();

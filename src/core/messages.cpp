@@ -53,6 +53,8 @@ Json counters_json(const Counters& c) {
     j["images_deleted"] = c.images_deleted;
     j["bytes_deleted"] = c.bytes_deleted;
     j["undelivered_deleted"] = c.undelivered_deleted;
+    j["previews_sent"] = c.previews_sent;
+    j["previews_failed"] = c.previews_failed;
     return j;
 }
 
@@ -141,6 +143,7 @@ std::string to_json(const CamEvent& e) {
     j["seq"] = e.seq;
     if (e.recovered) j["recovered"] = true;
     if (!e.clock_trusted) j["clock_trusted"] = false;
+    if (e.preview) j["preview"] = true;
     return dump(j);
 }
 
@@ -169,6 +172,10 @@ std::string to_json(const StatusReport& s) {
     add_live_status(s.live, j);
     j["loop"] = {{"lag_ms", s.loop.last_ms}, {"lag_max_ms", s.loop.max_ms}};
     return dump(j);
+}
+
+std::string event_id(const std::string& tower, const std::string& file) {
+    return tower + "/" + file;
 }
 
 std::string topic_for(const std::string& tower, const std::string& leaf) {

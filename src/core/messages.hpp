@@ -34,6 +34,9 @@ struct CamEvent {
     /// Issue 10: false when the wall clock was not trusted at the trigger ([clock]
     /// unsynced = flag). JSON `"clock_trusted": false` only when false.
     bool clock_trusted = true;
+    /// Issue 14: a preview of this image was published on Preview/<camera> just before
+    /// this CamEvent ([delivery] mode = preview). JSON `"preview": true` only when true.
+    bool preview = false;
 };
 
 /// The heading of a recovered CamEvent: unknown (the trigger's heading was never stored).
@@ -65,6 +68,9 @@ struct Counters {
     std::uint64_t images_deleted = 0;       ///< images deleted by retention
     std::uint64_t bytes_deleted = 0;        ///< their bytes
     std::uint64_t undelivered_deleted = 0;  ///< of them, deleted while their CamEvent was queued
+    // Issue 14, [delivery] mode = preview (docs/delivery.md):
+    std::uint64_t previews_sent = 0;    ///< previews the link reported sent
+    std::uint64_t previews_failed = 0;  ///< previews not made or not sent
 };
 
 /// The storage root as Status reports it (issue 10): gauges, not counters.
@@ -145,6 +151,9 @@ struct StatusReport {
 };
 
 std::string to_json(const StatusReport& s);
+
+/// A CamEvent's `id`: "<tower>/<file>", the same on every resend (and in its preview).
+std::string event_id(const std::string& tower, const std::string& file);
 
 /// The topic for a leaf ("CamEvent", "Status", ...): GGS/FWT/<tower>/<leaf>.
 std::string topic_for(const std::string& tower, const std::string& leaf);

@@ -6,3 +6,7 @@ target_include_directories(fg_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # app wires the sim library's renderer into it (app/rendered_scene.*).
 target_link_libraries(fg_io PUBLIC fg_core fg_fastjxl Boost::headers PahoMqttCpp::paho-mqttpp3
                       PkgConfig::JXL PkgConfig::ARAVIS Threads::Threads PRIVATE spdlog::spdlog PkgConfig::SYSTEMD)
+# The preview's downscale (io/preview_encoder.cpp, [delivery] mode = preview): OpenCV's
+# core and imgproc only, not highgui (that is the app's --display window).
+target_include_directories(fg_io SYSTEM PRIVATE ${FG_OPENCV_INCLUDE_DIR})
+target_link_libraries(fg_io PRIVATE ${FG_OPENCV_imgproc} ${FG_OPENCV_core})

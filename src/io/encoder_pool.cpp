@@ -161,6 +161,7 @@ void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> 
                                frame.tag.cycle, relative,    bytes.size(),
                                size.width,      size.height, out.warning};
         saved_frame.clock_trusted = frame.tag.clock_trusted;
+        if (handlers.after_save) handlers.after_save(frame, saved_frame);
         ++saved;
         if (handlers.on_saved) handlers.on_saved(saved_frame);
         return;

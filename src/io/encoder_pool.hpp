@@ -9,10 +9,10 @@
 // the name actually used.
 //
 // Threads: submit(), close() and the counters may be called from any thread; every
-// handler (on_started, before_write, on_saved, write_failed, on_failed) runs on a worker thread
-// (the app posts them onto its loop). shutdown() and the destructor join the workers: never call
-// them from a handler. Errors: an encode or write failure goes to on_failed and is counted; the
-// worker goes on.
+// handler (on_started, before_write, after_save, on_saved, write_failed, on_failed) runs on
+// a worker thread (the app posts them onto its loop). shutdown() and the destructor join
+// the workers: never call them from a handler. Errors: an encode or write failure goes to
+// on_failed and is counted; the worker goes on.
 
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +39,10 @@ struct SavedFrame {
     /// Saved, but a folder fsync failed: the entry may not survive a power cut. Empty: none.
     std::string warning;
     bool clock_trusted = true;  ///< the trigger's TriggerTag::clock_trusted
+    /// Issue 14, filled by Handlers::after_save: the Preview payload (empty: none made),
+    /// or why it could not be made.
+    std::string preview{};
+    std::string preview_error{};
 };
 
 struct EncoderPoolSettings {
@@ -64,6 +68,9 @@ class EncoderPool {
         /// Optional: that write failed with errno `err` (ENOSPC: disk full; 0: not a system
         /// call); nothing of it was kept. Called before on_failed.
         std::function<void(std::uint64_t bytes, int err)> write_failed;
+        /// Optional: the file is saved; may add to `saved` (a preview, io/preview_encoder)
+        /// before on_saved reports it. Must not throw.
+        std::function<void(const Frame& frame, SavedFrame& saved)> after_save;
     };
 
     /// Starts the workers and removes temp files a crash left under root. Throws

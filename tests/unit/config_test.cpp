@@ -177,6 +177,10 @@ const std::vector<BadValue> kBadValues = {
     {"storage", "max_total_mb", "-1"},
     {"storage", "min_free_mb", "100000001"},
     {"storage", "max_age_days", "36501"},
+    {"delivery", "mode", "full"},
+    {"delivery", "preview_px", "31"},
+    {"delivery", "preview_distance", "0"},
+    {"delivery", "preview_qos", "2"},
 };
 const std::set<std::string> kFreeText = {"mqtt.client_id",
                                          "mqtt.username",

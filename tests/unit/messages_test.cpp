@@ -162,13 +162,14 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
     EXPECT_EQ(j["cameras_online"]["NIR"], false);
     EXPECT_EQ(j["queue_depths"]["RGB"], 2);
     EXPECT_EQ(j["queue_depths"]["NIR"], 0);
-    EXPECT_EQ(
-        keys(j["counters"]),
-        (Keys{"telemetry_lines", "telemetry_rejected", "frames_saved", "frames_dropped",
-              "frames_failed", "events_published", "events_dropped", "cycles_completed",
-              "cycles_aborted", "serial_reopens", "commands_refused", "journal_records_skipped",
-              "serial_commands_dropped", "backlog_waits", "backlog_waits_expired",
-              "backlog_wait_ms", "images_deleted", "bytes_deleted", "undelivered_deleted"}));
+    EXPECT_EQ(keys(j["counters"]),
+              (Keys{"telemetry_lines",         "telemetry_rejected", "frames_saved",
+                    "frames_dropped",          "frames_failed",      "events_published",
+                    "events_dropped",          "cycles_completed",   "cycles_aborted",
+                    "serial_reopens",          "commands_refused",   "journal_records_skipped",
+                    "serial_commands_dropped", "backlog_waits",      "backlog_waits_expired",
+                    "backlog_wait_ms",         "images_deleted",     "bytes_deleted",
+                    "undelivered_deleted",     "previews_sent",      "previews_failed"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }

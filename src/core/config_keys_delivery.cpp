@@ -1,0 +1,47 @@
+#include "core/config_keys_delivery.hpp"
+
+#include "core/config_key_kinds.hpp"
+
+namespace fg::config {
+
+namespace {
+
+// `full` is a word of issue 14's contract but not built yet: say so instead of the
+// generic "must be one of", so an operator does not hunt for a typo.
+GlobalKey mode_key() {
+    auto spec = enum_key<Config>(
+        {"delivery", "mode", "",
+         "what is sent of each saved image besides its CamEvent: none, or preview (a small "
+         "JPEG XL on Preview/<camera>)"},
+        std::vector<std::pair<std::string, DeliveryMode>>{{"none", DeliveryMode::None},
+                                                          {"preview", DeliveryMode::Preview}},
+        [](Config& c) -> DeliveryMode& { return c.delivery.mode; }, "none");
+    spec.set = [generic = spec.set, allowed = spec.allowed](
+                   Config& c, std::string_view v) -> std::optional<std::string> {
+        if (iequals(v, "full"))
+            return "must be " + allowed + " (full, chunked file delivery, is not built yet)";
+        return generic(c, v);
+    };
+    return spec;
+}
+
+}  // namespace
+
+std::vector<GlobalKey> delivery_keys() {
+    return {
+        mode_key(),
+        int_key<Config>({"delivery", "preview_px", "px",
+                         "the preview's long side; a smaller frame is sent at its own size"},
+                        32, 4096, [](Config& c) -> int& { return c.delivery.preview_px; }),
+        num_key<Config>({"delivery", "preview_distance", "",
+                         "the preview's JPEG XL Butteraugli distance (lossy; 1 = visually "
+                         "lossless, higher = smaller)"},
+                        {0.1, 25},
+                        [](Config& c) -> double& { return c.delivery.preview_distance; }),
+        int_choice_key<Config>(
+            {"delivery", "preview_qos", "", "MQTT QoS of the Preview messages (never retained)"},
+            {0, 1}, [](Config& c) -> int& { return c.delivery.preview_qos; }),
+    };
+}
+
+}  // namespace fg::config

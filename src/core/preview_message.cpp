@@ -1,0 +1,78 @@
+#include "core/preview_message.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace fg {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Fields that must be unsigned integers, with where each goes.
+bool read_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
+    const auto it = j.find(name);
+    if (it == j.end() || !it->is_number_unsigned()) {
+        error = std::string("preview header: \"") + name + "\" must be an integer >= 0";
+        return false;
+    }
+    out = it->get<std::uint64_t>();
+    return true;
+}
+
+bool read_text(const Json& j, const char* name, std::string& out, std::string& error) {
+    const auto it = j.find(name);
+    if (it == j.end() || !it->is_string()) {
+        error = std::string("preview header: \"") + name + "\" must be a string";
+        return false;
+    }
+    out = it->get<std::string>();
+    return true;
+}
+
+}  // namespace
+
+std::string preview_payload(PreviewHeader header, std::string_view jxl) {
+    Json j;
+    j["id"] = header.id;
+    j["camera"] = header.camera;
+    j["timestamp"] = header.timestamp;
+    j["width"] = header.width;
+    j["height"] = header.height;
+    j["bytes"] = jxl.size();
+    std::string out = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    out += '\n';
+    out.append(jxl);
+    return out;
+}
+
+std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std::string& error) {
+    const auto newline = payload.find('\n');
+    if (newline == std::string_view::npos) {
+        error = "preview: no header line (expected one line of JSON, '\\n', then JPEG XL)";
+        return std::nullopt;
+    }
+    const Json j = Json::parse(payload.substr(0, newline), nullptr, false);
+    if (!j.is_object()) {
+        error = "preview header: not a JSON object";
+        return std::nullopt;
+    }
+    ParsedPreview p;
+    std::uint64_t ts = 0, w = 0, h = 0;
+    if (!read_text(j, "id", p.header.id, error) ||
+        !read_text(j, "camera", p.header.camera, error) ||
+        !read_number(j, "timestamp", ts, error) || !read_number(j, "width", w, error) ||
+        !read_number(j, "height", h, error) || !read_number(j, "bytes", p.header.bytes, error))
+        return std::nullopt;
+    p.header.timestamp = static_cast<UnixMs>(ts);
+    p.header.width = static_cast<std::uint32_t>(w);
+    p.header.height = static_cast<std::uint32_t>(h);
+    p.jxl = payload.substr(newline + 1);
+    if (p.jxl.size() != p.header.bytes) {
+        error = "preview: header says " + std::to_string(p.header.bytes) + " bytes, " +
+                std::to_string(p.jxl.size()) + " follow";
+        return std::nullopt;
+    }
+    return p;
+}
+
+}  // namespace fg
