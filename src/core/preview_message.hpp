@@ -3,7 +3,7 @@
 // one line of JSON naming the image, a '\n', then the JPEG XL codestream:
 //
 //   {"id":"T01/RGB/1765572000123.jxl","camera":"RGB","timestamp":1765572000123,
-//    "width":535,"height":640,"bytes":31234}\n<31234 bytes of JPEG XL>
+//    "width":534,"height":640,"bytes":31234}\n<31234 bytes of JPEG XL>
 //
 // The header is what MQTT 3.1.1 cannot carry (no user properties): it ties the preview
 // to its CamEvent by `id`, so a station need not rely on message order. Pure.
