@@ -24,7 +24,7 @@ target_compile_definitions(fg_test_support PUBLIC
 # the simulated cameras, and every e2e test (the daemon's loop, a real process).
 set(FG_CONCURRENCY_TEST_PROGRAMS
     serial_link_test homing_test sim_controller_test sim_unplug_test sim_camera_test encoder_pool_test
-    fast_lossless_test jxl_encoder_test mqtt_link_test)
+    fast_lossless_test jxl_encoder_test mqtt_link_test encoder_pool_preview_test)
 # Not under TSan: Aravis hands buffers to its stream and heartbeat threads through GLib's
 # GMutex/GCond/GAsyncQueue, which GLib builds on raw futexes TSan cannot see, so every
 # hand-off is a false race inside libaravis/libgio/libglib; ignoring those libraries'

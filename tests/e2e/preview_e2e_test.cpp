@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <map>
 #include <vector>
@@ -133,6 +134,37 @@ TEST_F(PreviewE2E, WithModeNoneNoPreviewIsPublishedAndCamEventsHaveNoPreviewFiel
         EXPECT_FALSE(is_preview(r)) << "published on " << r.topic;
     EXPECT_EQ(status.at("counters").at("previews_sent"), 0);
     EXPECT_EQ(status.at("counters").at("previews_failed"), 0);
+    tower_.stop();
+}
+
+TEST_F(PreviewE2E, ASighupTurnsPreviewModeOnWithoutARestart) {
+    use_cameras();
+    tower_.start();
+    ASSERT_TRUE(wait_online(probe_, 15s)) << tower_.log();
+    const auto before = wait_event(probe_, [](const Json&) { return true; });
+    ASSERT_TRUE(before) << tower_.log();
+    EXPECT_FALSE(before->contains("preview"));
+
+    tower_.config().set("delivery", "mode", "preview").set("delivery", "preview_px", kPreviewPx);
+    write_file(tower_.config_path(), tower_.config().ini());
+    probe_.clear();
+    tower_.process().signal(SIGHUP);
+    const auto with = wait_event(probe_, [](const Json& e) { return e.value("preview", false); });
+    ASSERT_TRUE(with) << "no CamEvent with a preview after the reload\n" << tower_.log();
+    const std::string id = with->at("id");
+    const auto msg = probe_.wait_for(
+        [&](const Received& r) {
+            std::string err;
+            const auto p = is_preview(r) ? parse_preview_payload(r.payload, err) : std::nullopt;
+            return p && p->header.id == id;
+        },
+        10s);
+    ASSERT_TRUE(msg) << "no preview for " << id;
+    expect_preview_of(*with, *msg, dir_.path());
+    const auto s =
+        wait_status(probe_, [](const Json& j) { return j.at("reload").at("reloads") == 1; });
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->at("reload").at("restart_needed"), Json::array());
     tower_.stop();
 }
 
