@@ -67,7 +67,12 @@ MadePreview make_preview(const Frame& frame, const PreviewSettings& settings) {
 }
 
 PreviewEncoder::PreviewEncoder(std::string tower, PreviewSettings settings)
-    : tower_(std::move(tower)), settings_(settings) {}
+    : tower_(std::move(tower)), settings_(settings) {
+    // One thread per worker, like the encoders: OpenCV's own pool would add threads that
+    // compete with the other workers for the same cores. Process-wide; called before the
+    // workers start (the app's --display draws with its own code, not OpenCV's resize).
+    cv::setNumThreads(0);
+}
 
 void PreviewEncoder::set(PreviewSettings settings) {
     std::lock_guard lock(mu_);

@@ -43,6 +43,8 @@ MadePreview make_preview(const Frame& frame, const PreviewSettings& settings);
 
 class PreviewEncoder {
   public:
+    /// Also makes OpenCV run single-threaded in this process (see the .cpp); construct it
+    /// before the encoder workers start.
     PreviewEncoder(std::string tower, PreviewSettings settings);
 
     /// Live reload: frames saved from now on use `settings`. Any thread.
