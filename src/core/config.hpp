@@ -26,7 +26,7 @@ enum class JxlEncoderChoice { Auto, Fast, Libjxl };
 
 /// [delivery] mode: what the tower sends of each saved image besides its CamEvent
 /// (docs/delivery.md). `full` (chunked files) is a later step of issue 14.
-enum class DeliveryMode { None, Preview };
+enum class DeliveryMode { EventsOnly, Preview };  // "none", "preview" (None: an X11 macro)
 
 struct CameraConfig {
     std::string name;                      ///< from [camera.NAME]: RGB, ACR, NIR, ...
@@ -193,7 +193,7 @@ struct Config {
     } metrics;
     // Issue 14 (core/config_keys_delivery.cpp, docs/delivery.md).
     struct Delivery {
-        DeliveryMode mode = DeliveryMode::None;  ///< [delivery] mode: none|preview, none
+        DeliveryMode mode = DeliveryMode::EventsOnly;  ///< [delivery] mode: none|preview, none
         int preview_px = 640;           ///< [delivery] preview_px: long side, px [32, 4096], 640
         double preview_distance = 2.0;  ///< [delivery] preview_distance: [0.1, 25], 2
         int preview_qos = 0;            ///< [delivery] preview_qos: 0|1, 0

@@ -13,7 +13,7 @@ GlobalKey mode_key() {
         {"delivery", "mode", "",
          "what is sent of each saved image besides its CamEvent: none, or preview (a small "
          "JPEG XL on Preview/<camera>)"},
-        std::vector<std::pair<std::string, DeliveryMode>>{{"none", DeliveryMode::None},
+        std::vector<std::pair<std::string, DeliveryMode>>{{"none", DeliveryMode::EventsOnly},
                                                           {"preview", DeliveryMode::Preview}},
         [](Config& c) -> DeliveryMode& { return c.delivery.mode; }, "none");
     spec.set = [generic = spec.set, allowed = spec.allowed](

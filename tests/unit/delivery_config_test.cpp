@@ -23,7 +23,7 @@ std::string error_of(std::string_view text) {
 
 TEST(DeliveryConfig, TheDefaultIsNoDeliveryAndA640PxDistance2Qos0Preview) {
     const Config c = parse_config("", "config.ini", {});
-    EXPECT_EQ(c.delivery.mode, DeliveryMode::None);
+    EXPECT_EQ(c.delivery.mode, DeliveryMode::EventsOnly);
     EXPECT_EQ(c.delivery.preview_px, 640);
     EXPECT_DOUBLE_EQ(c.delivery.preview_distance, 2.0);
     EXPECT_EQ(c.delivery.preview_qos, 0);
