@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/image_chunk.hpp"  // parse_image_id: the same id rule as Image chunks
+
 namespace fg {
 
 namespace {
@@ -63,6 +65,11 @@ std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std
         !read_number(j, "timestamp", ts, error) || !read_number(j, "width", w, error) ||
         !read_number(j, "height", h, error) || !read_number(j, "bytes", p.header.bytes, error))
         return std::nullopt;
+    if (!parse_image_id(p.header.id)) {  // a station files the preview by it: no paths
+        error = "preview header: \"id\" must be <tower>/<camera>/<ms>.jxl (got \"" +
+                p.header.id.substr(0, 80) + "\")";
+        return std::nullopt;
+    }
     p.header.timestamp = static_cast<UnixMs>(ts);
     p.header.width = static_cast<std::uint32_t>(w);
     p.header.height = static_cast<std::uint32_t>(h);

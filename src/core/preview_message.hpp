@@ -35,8 +35,9 @@ struct ParsedPreview {
 };
 
 /// Splits a payload as preview_payload() writes it; nullopt with `error` set when it is
-/// not one (no header line, not a JSON object, a field missing or of the wrong type, or
-/// `bytes` not the length that follows).
+/// not one (no header line, not a JSON object, a field missing or of the wrong type, an
+/// `id` that is not `<tower>/<camera>/<ms>.jxl` (core/image_chunk's rule), or `bytes` not
+/// the length that follows). Unknown fields are ignored.
 std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std::string& error);
 
 }  // namespace fg

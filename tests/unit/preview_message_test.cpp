@@ -68,6 +68,16 @@ TEST(PreviewMessage, AMissingOrMistypedFieldIsNamed) {
     EXPECT_EQ(error, "preview header: \"id\" must be a string");
 }
 
+TEST(PreviewMessage, AnIdThatIsNotAnImageIdIsRefusedSoNoPathReachesAStation) {
+    PreviewHeader h = sample();
+    h.id = "T01/../../etc/passwd";
+    std::string error;
+    EXPECT_FALSE(parse_preview_payload(preview_payload(h, "xx"), error));
+    EXPECT_EQ(error,
+              "preview header: \"id\" must be <tower>/<camera>/<ms>.jxl (got "
+              "\"T01/../../etc/passwd\")");
+}
+
 TEST(PreviewMessage, ACodestreamCutShortIsRefusedNamingBothLengths) {
     std::string payload = preview_payload(sample(), "0123456789");
     payload.pop_back();
