@@ -79,9 +79,21 @@ void add_counters(const Counters& c, Writer& w) {
          {c.journal_records_skipped, "damaged outbox journal stretches skipped at start-up"}},
         {"serial_commands_dropped",
          {c.serial_commands_dropped, "motor commands not sent: serial port closed"}},
+        {"backlog_waits", {c.backlog_waits, "capture cycles that waited for the encoder queues"}},
+        {"backlog_waits_expired",
+         {c.backlog_waits_expired, "backlog waits that ran out at backlog_wait_s"}},
+        {"images_deleted", {c.images_deleted, "images deleted by storage retention"}},
+        {"bytes_deleted", {c.bytes_deleted, "bytes of images deleted by storage retention"}},
+        {"undelivered_deleted",
+         {c.undelivered_deleted, "images retention deleted before their CamEvent was delivered"}},
+        {"previews_sent", {c.previews_sent, "previews handed to the broker link"}},
+        {"previews_failed", {c.previews_failed, "previews not made or not sent"}},
     };
     for (const auto& [name, row] : rows)
         w.counter(name, row.second, static_cast<double>(row.first));
+    // Status counts milliseconds; Prometheus wants base units (promtool refuses "_ms").
+    w.counter("backlog_wait_seconds", "time capture cycles waited for the encoder queues",
+              static_cast<double>(c.backlog_wait_ms) / 1000.0);
 }
 
 template <class F>

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "core/messages.hpp"
+
 namespace fg {
 namespace {
 
@@ -73,6 +77,21 @@ TEST(MetricsFormat, EveryFamilyHasExactlyOneHelpAndOneTypeLine) {
     EXPECT_EQ(help, type);
     EXPECT_GT(help, 20u);
     EXPECT_TRUE(t.ends_with("\n"));
+}
+
+// docs/operations.md promises every field of Status `counters` as a counter family: a
+// field added to Status but not to the metrics fails here (backlog_wait_ms is in seconds).
+TEST(MetricsFormat, EveryStatusCounterIsAMetricsCounter) {
+    StatusReport s;
+    s.tower = "T01";
+    const auto counters = nlohmann::json::parse(to_json(s)).at("counters");
+    const std::string text = prometheus_text(s);
+    ASSERT_FALSE(counters.empty());
+    for (const auto& [key, value] : counters.items()) {
+        const std::string name = key == "backlog_wait_ms" ? "backlog_wait_seconds" : key;
+        EXPECT_TRUE(has_line(text, "# TYPE firegimbal_" + name + "_total counter"))
+            << key << " is in Status counters but not in the metrics";
+    }
 }
 
 }  // namespace
