@@ -257,6 +257,8 @@ void SoakRun::check_aftermath() {
 }
 
 RecoveryWatch SoakRun::inject(const PlannedFault& f) {
+    gige_fault_ = f.kind == FaultKind::CameraKilled || f.kind == FaultKind::CameraLossy ||
+                  f.kind == FaultKind::CameraAbsentStart;
     FaultRecord r;
     r.kind = f.kind;
     r.injected_s = now_s();

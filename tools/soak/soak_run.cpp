@@ -109,7 +109,7 @@ void SoakRun::pump() {
     const double t = now_s();
     if (t - last_sample_s_ >= 1.0) {
         last_sample_s_ = t;
-        parts_->tower.sample(t);
+        parts_->tower.sample(t, gige_fault_);
         check_daemon();
         if (!broker_down_ && !parts_->subscriber.connected()) reconnect_subscriber();
     }
@@ -181,6 +181,7 @@ SoakReport SoakRun::run() {
                  std::string(fault_name(done.kind)) + "): no recovery within " +
                  std::to_string(opt_.recovery_timeout.count()) + " s of its clear");
         check_aftermath();
+        gige_fault_ = false;
     }
     wait(milliseconds(std::max<long long>(0, static_cast<long long>((end_s - now_s()) * 1000))));
     drain_and_stop();

@@ -97,8 +97,9 @@ class SoakRun {
     std::function<void()> aftermath_;  ///< set by the fault being injected, or empty
     bool daemon_expected_ = false;
     bool broker_down_ = false;
-    bool drained_ = false;  ///< a Status: paused, no frame queued, no CamEvent unacknowledged
-    bool healthy_ = false;  ///< the latest live Status was healthy
+    bool gige_fault_ = false;  ///< a GigE camera fault from its injection to its aftermath
+    bool drained_ = false;     ///< a Status: paused, no frame queued, no CamEvent unacknowledged
+    bool healthy_ = false;     ///< the latest live Status was healthy
     double last_sample_s_ = -1.0;
     double last_scan_s_ = -1.0;
 };

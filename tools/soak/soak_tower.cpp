@@ -64,8 +64,8 @@ std::optional<int> SoakTower::stop(int sig, std::chrono::milliseconds timeout, d
     return code;
 }
 
-void SoakTower::sample(double t_s) {
-    if (!running()) return;
+void SoakTower::sample(double t_s, bool baseline_moved) {
+    if (!running() || baseline_moved) return;
     const auto rss = rss_mib(process_.pid());
     const auto fds = open_fds(process_.pid());
     if (!rss || !fds) return;

@@ -31,8 +31,12 @@ class SoakTower {
     /// Returns the exit code (128 + signal when killed), nullopt when it did not exit.
     std::optional<int> stop(int sig, std::chrono::milliseconds timeout, double t_s,
                             const std::string& why);
-    /// One RSS and descriptor sample of the running daemon at soak time t_s.
-    void sample(double t_s);
+    /// One RSS and descriptor sample of the running daemon at soak time t_s. Not while
+    /// `baseline_moved`: a GigE camera fault holds, and the daemon's memory and descriptors
+    /// legitimately drop with the camera (Aravis frees its stream buffers, about 35 MiB,
+    /// and 4 descriptors) and come back with it, a step a straight line would read as a
+    /// leak or its absence.
+    void sample(double t_s, bool baseline_moved = false);
     /// A live Status of the current lifetime.
     void on_status(const nlohmann::json& status);
     /// The lifetimes so far, each judged by the rules.
