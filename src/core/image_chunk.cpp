@@ -3,21 +3,14 @@
 #include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "core/config_keys.hpp"
+#include "core/config_values.hpp"
 #include "core/sha256.hpp"
 
 namespace fg {
 namespace {
 
 using Json = nlohmann::json;
-
-bool is_name(std::string_view s, std::size_t longest) {
-    if (s.empty() || s.size() > longest) return false;
-    for (const char c : s)
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-'))
-            return false;
-    return true;
-}
 
 std::optional<std::uint64_t> unsigned_field(const Json& h, const char* key) {
     const auto v = h.find(key);
@@ -73,7 +66,9 @@ std::optional<ImageId> parse_image_id(std::string_view id) {
     const std::string_view tower = id.substr(0, a);
     const std::string_view camera = id.substr(a + 1, b - a - 1);
     std::string_view name = id.substr(b + 1);
-    if (!is_name(tower, 32) || !is_name(camera, 16) || !name.ends_with(".jxl")) return std::nullopt;
+    if (!config::is_name(tower, config::kMaxTowerName) ||
+        !config::is_name(camera, config::kMaxCameraName) || !name.ends_with(".jxl"))
+        return std::nullopt;
     name.remove_suffix(4);
     if (name.empty() || name.size() > 19) return std::nullopt;
     for (const char c : name)
