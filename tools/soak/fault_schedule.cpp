@@ -40,6 +40,11 @@ std::string allowed_names() {
 
 }  // namespace
 
+bool is_gige_fault(FaultKind kind) {
+    return kind == FaultKind::CameraKilled || kind == FaultKind::CameraLossy ||
+           kind == FaultKind::CameraAbsentStart;
+}
+
 const std::vector<FaultKind>& all_fault_kinds() {
     static const std::vector<FaultKind> kinds = [] {
         std::vector<FaultKind> k;

@@ -41,6 +41,8 @@ enum class FaultKind {
     TermHoming,          ///< `init` Command; SIGTERM during the homing wait; started again
 };
 
+/// camera_killed, camera_lossy, camera_absent_start: the kinds of the fake GigE camera.
+bool is_gige_fault(FaultKind kind);
 /// Every kind, in the enum's order.
 const std::vector<FaultKind>& all_fault_kinds();
 /// "serial_silence", "broker_kill", ...: the names of the report and of `--faults`.

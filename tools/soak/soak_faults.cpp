@@ -257,8 +257,7 @@ void SoakRun::check_aftermath() {
 }
 
 RecoveryWatch SoakRun::inject(const PlannedFault& f) {
-    gige_fault_ = f.kind == FaultKind::CameraKilled || f.kind == FaultKind::CameraLossy ||
-                  f.kind == FaultKind::CameraAbsentStart;
+    gige_fault_ = is_gige_fault(f.kind);
     FaultRecord r;
     r.kind = f.kind;
     r.injected_s = now_s();

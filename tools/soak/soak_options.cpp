@@ -55,10 +55,7 @@ std::pair<Millis, Millis> parse_seconds_range(const std::string& flag, const std
 }
 
 bool wants_gige(const SoakOptions& o) {
-    return std::any_of(o.schedule.kinds.begin(), o.schedule.kinds.end(), [](FaultKind k) {
-        return k == FaultKind::CameraKilled || k == FaultKind::CameraLossy ||
-               k == FaultKind::CameraAbsentStart;
-    });
+    return std::any_of(o.schedule.kinds.begin(), o.schedule.kinds.end(), is_gige_fault);
 }
 
 SoakOptions parse_soak_args(const std::vector<std::string>& args) {
