@@ -41,10 +41,13 @@ set(FG_CONCURRENCY_TEST_PROGRAMS
 # e2e.Soak.ATwentySecondSoak... (a plain CTest, no concurrency label) it is a driver of the
 # daemon's e2e tests, which run under TSan themselves; soak_camera_killed_e2e_test also
 # has an Aravis camera (above), as has soak_start_faults_e2e_test.
+# image_rate_cap_e2e_test: a throughput measurement (a minute of chunks at a rate cap the
+# cameras must outproduce); at TSan's speed they do not. The image lane's threads are
+# the daemon's own, under TSan in image_delivery_e2e_test.
 set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2e_test
     camera_faults_e2e_test clock_e2e_test
     display_test soak_serial_removed_e2e_test soak_camera_killed_e2e_test
-    soak_start_faults_e2e_test)
+    soak_start_faults_e2e_test image_rate_cap_e2e_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.

@@ -16,16 +16,6 @@
 namespace fg::ctl {
 namespace {
 
-// Unique enough across operators and runs: host, pid, time, a random part.
-std::string fresh_id() {
-    char host[64] = {};
-    ::gethostname(host, sizeof host - 1);
-    const UnixMs ms = unix_now_ms();
-    std::random_device rd;
-    return "ctl-" + std::string(host) + "-" + std::to_string(::getpid()) + "-" +
-           std::to_string(ms) + "-" + std::to_string(rd() % 100000);
-}
-
 // The row of the one command table that ctl_options checked the word against.
 OperatorCommand to_command(const Options& o) {
     const CommandSpec* spec = find_command(o.command);
@@ -33,13 +23,17 @@ OperatorCommand to_command(const Options& o) {
     return spec->make(spec->takes_heading() ? parse_heading_arg(o.args.at(0)) : 0.0, {});
 }
 
-UnixMs unix_now_ms() {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
-
 }  // namespace
+
+// Unique enough across operators and runs: host, pid, time, a random part.
+std::string fresh_command_id() {
+    char host[64] = {};
+    ::gethostname(host, sizeof host - 1);
+    const UnixMs ms = unix_now_ms();
+    std::random_device rd;
+    return "ctl-" + std::string(host) + "-" + std::to_string(::getpid()) + "-" +
+           std::to_string(ms) + "-" + std::to_string(rd() % 100000);
+}
 
 double parse_heading_arg(const std::string& text) {
     double v = 0.0;
@@ -55,7 +49,7 @@ double parse_heading_arg(const std::string& text) {
 
 int run_command(const Options& o, Client& client) {
     const OperatorCommand command = to_command(o);
-    const CommandId id{fresh_id()};
+    const CommandId id{fresh_command_id()};
     // Subscribe first: the ack can come back before publish() returns.
     client.subscribe(topic_for(o.tower, "CommandAck"));
     // `ts` lets the tower refuse it as expired if the broker delivers it late; on

@@ -2,6 +2,8 @@
 // point / sweep / pause / capture / init: publish one Command with a fresh id
 // and wait for the CommandAck carrying that id.
 
+#include <string>
+
 #include "ctl_client.hpp"
 #include "ctl_options.hpp"
 
@@ -14,5 +16,8 @@ int run_command(const Options& options, Client& client);
 /// `point`'s argument: a finite decimal number (the tower checks the range, so
 /// its own message says what is allowed). Throws CtlError(kExUsage).
 double parse_heading_arg(const std::string& text);
+
+/// A Command id unique across operators and runs: host, pid, time, a random part.
+std::string fresh_command_id();
 
 }  // namespace fg::ctl

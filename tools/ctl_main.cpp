@@ -19,6 +19,7 @@
 #include "ctl_client.hpp"
 #include "ctl_commands.hpp"
 #include "ctl_events.hpp"
+#include "ctl_fetch.hpp"
 #include "ctl_options.hpp"
 #include "ctl_status.hpp"
 
@@ -38,6 +39,7 @@ sigset_t block_stop_signals() {
 int dispatch(const Options& o, Client& client) {
     if (o.command == "status") return run_status(o, client);
     if (o.command == "events") return run_events(o, client);
+    if (o.command == "fetch") return run_fetch(o, client);
     return run_command(o, client);
 }
 

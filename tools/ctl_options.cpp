@@ -20,7 +20,10 @@ std::string usage() {
         "firegimbalctl: operate a firegimbal tower over MQTT (docs/firegimbalctl.md)\n\n";
     for (const CommandSpec& spec : command_table()) {
         if (!spec.over_mqtt) continue;
-        const std::string word = spec.usage();
+        // ctl fetches whole files; single chunks are for a station's ingest.
+        const std::string word = spec.arg == CommandArg::File
+                                     ? std::string(spec.name) + " FILE [-o PATH]"
+                                     : spec.usage();
         u += "  firegimbalctl [options] " + word +
              std::string(word.size() < 12 ? 12 - word.size() : 1, ' ') + std::string(spec.help) +
              "\n";
@@ -94,6 +97,7 @@ void describe(Flags& f, Options& o) {
         "json", po::bool_switch(&o.json), "status/events: print the JSON, one line each")(
         "watch,w", po::bool_switch(&o.watch), "status: print every update")(
         "count,n", po::value<long>(), "status --watch / events: exit after N messages")(
+        "output,o", po::value(&o.output), "fetch: the file to write, default FILE's name here")(
         "help,h", "print this help");
     po::options_description hidden;
     hidden.add_options()("command", po::value(&o.command))("args", po::value(&o.args));
@@ -129,7 +133,13 @@ void check(const Options& o) {
                                      command_list(true, true) + ", status, events");
     }
     const bool heading = spec && spec->takes_heading();
-    if (o.args.size() != (heading ? 1u : 0u)) {
+    if (spec && spec->arg == CommandArg::File) {
+        if (o.args.size() != 1u) {
+            throw CtlError(kExUsage,
+                           "fetch takes one FILE, e.g. fetch RGB/1765572000123.jxl (asking for "
+                           "single chunks is for a station's ingest)");
+        }
+    } else if (o.args.size() != (heading ? 1u : 0u)) {
         throw CtlError(kExUsage, heading ? o.command + " takes one heading in degrees, e.g. " +
                                                o.command + " 123.4"
                                          : o.command + " takes no argument");

@@ -25,6 +25,21 @@ std::unique_ptr<OutboxStore> open_store(const Config& c) {
     }
 }
 
+std::unique_ptr<ImageLane> open_image_lane(boost::asio::io_context& io, MqttLink& link,
+                                           const Config& c, ImageLane::Hooks hooks) {
+    ImageLaneSettings s;
+    s.tower = c.tower.name;
+    s.root = c.storage.root;
+    s.journal_dir = std::filesystem::path(effective_outbox_dir(c)) / "images";
+    s.chunk_bytes = static_cast<std::uint64_t>(c.delivery.chunk_kb) * 1024;
+    s.bytes_per_second = static_cast<std::uint64_t>(c.delivery.max_kbps) * 1000 / 8;
+    try {
+        return std::make_unique<ImageLane>(io, link, std::move(s), std::move(hooks));
+    } catch (const std::runtime_error& e) {
+        throw ConfigError(std::string("[mqtt] outbox_dir (image lane): ") + e.what());
+    }
+}
+
 }  // namespace
 
 BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, Hooks hooks,
@@ -59,6 +74,14 @@ BrokerSession::BrokerSession(boost::asio::io_context& io, const Config& config, 
     } catch (const std::invalid_argument& e) {
         throw ConfigError(e.what());
     }
+    ImageLane::Hooks lane_hooks;
+    lane_hooks.on_error = [this](const std::string& error) {
+        if (hooks_.on_error) hooks_.on_error(error);
+    };
+    lane_hooks.on_file = [this](const std::string& file, bool pending) {
+        if (hooks_.on_image_file) hooks_.on_image_file(file, pending);
+    };
+    images_ = open_image_lane(io, *link_, config, std::move(lane_hooks));
     state_.uri = config.mqtt.uris.empty() ? "" : config.mqtt.uris.front();
     state_.disconnected_since = unix_now_ms();
     restore_from_journal();
@@ -153,13 +176,34 @@ bool BrokerSession::publish_preview(const std::string& camera, const std::string
     return true;
 }
 
-// Sends queued CamEvents in order while the in-flight window allows.
+void BrokerSession::publish_image(const std::string& file, std::uint64_t bytes,
+                                  const std::string& sha256) {
+    images_->queue_saved(file, bytes, sha256);
+    pump();
+}
+
+CommandResult BrokerSession::fetch(const op::Fetch& request) {
+    const std::string error = images_->fetch(request);
+    if (!error.empty()) return CommandResult::failure("fetch: " + error);
+    pump();
+    return CommandResult::success();
+}
+
+void BrokerSession::set_image_limits(const Config& c) {
+    images_->set_limits(static_cast<std::uint64_t>(c.delivery.chunk_kb) * 1024,
+                        static_cast<std::uint64_t>(c.delivery.max_kbps) * 1000 / 8);
+    pump();
+}
+
+// Sends queued CamEvents in order while the in-flight window allows; image chunks only
+// when no CamEvent is left waiting (they always go first).
 void BrokerSession::pump() {
     if (!link_->connected()) return;
     while (auto msg = outbox_.take_next()) {
         const std::uint64_t id = link_->publish(msg->topic, msg->payload, 1, false);
         seq_by_publish_id_[id] = msg->seq;
     }
+    if (outbox_.size() == outbox_.in_flight()) images_->pump();
 }
 
 void BrokerSession::rewrite_journal() {
@@ -181,6 +225,7 @@ void BrokerSession::on_delivered(std::uint64_t id) {
         ++previews_sent_;
         return;
     }
+    if (images_->on_delivered(id)) return;
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;  // a Status publish, or stale
     if (outbox_.acknowledge(it->second)) {
@@ -200,6 +245,7 @@ void BrokerSession::on_failed(std::uint64_t id, const std::string& reason) {
         spdlog::debug("mqtt: a preview was not sent ({})", reason);
         return;
     }
+    if (images_->on_failed(id, reason)) return;
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;
     spdlog::debug("mqtt: CamEvent {} not delivered ({}), will resend", it->second, reason);
@@ -216,6 +262,7 @@ void BrokerSession::on_failed(std::uint64_t id, const std::string& reason) {
 
 void BrokerSession::on_disconnected(const std::string& reason) {
     outbox_.connection_lost();
+    images_->on_disconnected();
     seq_by_publish_id_.clear();
     state_.connected = false;
     state_.disconnected_since = unix_now_ms();

@@ -25,6 +25,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "app/image_lane.hpp"
 #include "core/config.hpp"
 #include "core/messages.hpp"
 #include "core/outbox.hpp"
@@ -46,6 +47,8 @@ class BrokerSession {
         /// restored from the journal, not yet acknowledged) or left it (false: acknowledged
         /// or dropped); storage retention keeps such images longest. May be empty.
         std::function<void(const std::string& file, bool in_outbox)> on_event_file = nullptr;
+        /// The same for a file with image chunks waiting in the image lane (issue 14).
+        std::function<void(const std::string& file, bool pending)> on_image_file = nullptr;
     };
 
     /// Reads [mqtt] password_file, opens the outbox journal and makes the link
@@ -64,6 +67,14 @@ class BrokerSession {
     /// broker outage must not queue megabytes): false, and nothing sent, while disconnected.
     /// The link's outcome is counted in previews_sent() / previews_lost().
     bool publish_preview(const std::string& camera, const std::string& payload, int qos);
+    /// Issue 14, mode = full: queues every chunk of a saved file (durably) on the image lane,
+    /// sent after the CamEvents (app/image_lane.hpp).
+    void publish_image(const std::string& file, std::uint64_t bytes, const std::string& sha256);
+    /// The `fetch` command: queues the file's chunks asked for, whatever the mode.
+    CommandResult fetch(const op::Fetch& request);
+    /// SIGHUP: [delivery] chunk_kb and max_kbps.
+    void set_image_limits(const Config& config);
+    const ImageLane& images() const { return *images_; }
     /// Calls `done` once every CamEvent is acknowledged, or after `max_wait`.
     void flush_then(std::chrono::milliseconds max_wait, std::function<void()> done);
     /// Publishes `offline` and disconnects (bounded wait).
@@ -102,6 +113,7 @@ class BrokerSession {
     Outbox outbox_;
     std::unique_ptr<OutboxStore> store_;
     std::unique_ptr<MqttLink> link_;
+    std::unique_ptr<ImageLane> images_;
     std::unordered_map<std::uint64_t, std::uint64_t> seq_by_publish_id_;
     std::unordered_map<std::uint64_t, std::string> file_by_seq_;  ///< CamEvents in the outbox
     std::uint64_t events_published_ = 0;

@@ -139,6 +139,25 @@ void Daemon::on_saved(const SavedFrame& s) {
     spdlog::debug("saved {} ({} bytes, heading {})", s.relative_path, s.bytes, e.heading);
     e.preview = send_preview(s);  // first: a station sees the preview with or before the event
     broker_->publish_event(e);
+    send_image(s);  // after its CamEvent: the lane sends chunks only behind the CamEvents
+}
+
+void Daemon::send_image(const SavedFrame& s) {
+    if (opt_.config.delivery.mode != DeliveryMode::Full) return;
+    if (!s.sha256_error.empty() || s.sha256.empty()) {
+        record_error("camera " + s.camera + ": " + s.relative_path + " not queued for delivery: " +
+                     (s.sha256_error.empty() ? "not hashed (mode changed)" : s.sha256_error));
+        return;
+    }
+    broker_->publish_image(s.relative_path, s.bytes, s.sha256);
+}
+
+void Daemon::set_undelivered(const std::string& file, bool undelivered) {
+    int& refs = undelivered_refs_[file];
+    const bool was = refs > 0;
+    refs = std::max(0, refs + (undelivered ? 1 : -1));
+    if (refs == 0) undelivered_refs_.erase(file);
+    if (was != (refs > 0)) retention_->set_undelivered(file, refs > 0);
 }
 
 bool Daemon::send_preview(const SavedFrame& s) {
@@ -218,6 +237,12 @@ StatusReport Daemon::status() const {
     s.counters.undelivered_deleted = st.undelivered_deleted;
     s.counters.previews_sent = broker_->previews_sent();
     s.counters.previews_failed = counters_.previews_failed + broker_->previews_lost();
+    const ImageLaneCounters& lane = broker_->images().counters();
+    s.counters.chunks_sent = lane.chunks_sent;
+    s.counters.chunk_bytes_sent = lane.chunk_bytes_sent;
+    s.counters.images_sent = lane.images_sent;
+    s.counters.chunks_failed = lane.chunks_failed;
+    s.image_backlog = broker_->images().backlog();
     constexpr double kMiB = 1024.0 * 1024.0;
     s.storage.used_mb = std::round(static_cast<double>(st.used_bytes) / kMiB * 100.0) / 100.0;
     if (st.free_bytes)

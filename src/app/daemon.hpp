@@ -12,11 +12,13 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "app/broker_session.hpp"
@@ -116,6 +118,10 @@ class Daemon {
     CommandResult run_command(const op::Capture& c);
     CommandResult run_command(const op::Init& c);
     CommandResult run_command(const op::Raw& c);
+    CommandResult run_command(const op::Fetch& c);
+    void hash_saved_file(SavedFrame& s) const;
+    void send_image(const SavedFrame& s);
+    void set_undelivered(const std::string& file, bool undelivered);
     /// The error when homing cannot start (the serial port is closed).
     std::optional<std::string> run_homing();
     void update_camera_hold();
@@ -169,6 +175,12 @@ class Daemon {
     bool storage_checked_ = false;             ///< the first sweep (the min_free warning) is done
     std::unique_ptr<FrameDisplay> display_;    // --display; before pool_: outlives its workers
     std::unique_ptr<PreviewEncoder> preview_;  // issue 14; before pool_: its workers call it
+    /// [delivery] mode = full: the encoder workers hash each saved file for its chunks.
+    std::atomic<bool> hash_saved_files_{false};
+    std::filesystem::path storage_root_;  ///< [storage] root (restart-only): workers read it
+    /// Files whose CamEvent or image chunks are still to be delivered: how many of the two
+    /// hold each (retention keeps such files longest while any does).
+    std::unordered_map<std::string, int> undelivered_refs_;
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic

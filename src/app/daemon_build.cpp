@@ -16,6 +16,7 @@
 #include "core/config_check.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "io/camera/camera_factory.hpp"
+#include "io/stored_file.hpp"
 
 namespace fg {
 
@@ -95,6 +96,8 @@ void Daemon::build_encoder_pool() {
     // Threads: every handler runs on an encoder worker; they only post, or call the
     // thread-safe retention (which deletes on this worker, not on the control thread).
     StorageRetention* retention = retention_.get();
+    storage_root_ = opt_.config.storage.root;
+    hash_saved_files_ = opt_.config.delivery.mode == DeliveryMode::Full;
     preview_ =
         std::make_unique<PreviewEncoder>(opt_.config.tower.name, preview_settings(opt_.config));
     pool_ = std::make_unique<EncoderPool>(
@@ -116,20 +119,36 @@ void Daemon::build_encoder_pool() {
             },
             // After the full file is saved, before it is reported: the CamEvent says
             // whether a preview exists (docs/delivery.md, "Order").
-            [p = preview_.get()](const Frame& f, SavedFrame& s) { p->attach(f, s); }});
+            [this, p = preview_.get()](const Frame& f, SavedFrame& s) {
+                p->attach(f, s);
+                if (hash_saved_files_.load()) hash_saved_file(s);
+            }});
+}
+
+// On an encoder worker, with the file just written (in the page cache): its SHA-256 for the
+// chunks of full delivery, so the control thread never reads a whole file.
+void Daemon::hash_saved_file(SavedFrame& s) const {
+    auto opened = open_stored_file(storage_root_, s.relative_path);
+    if (auto* error = std::get_if<std::string>(&opened)) {
+        s.sha256_error = *error;
+        return;
+    }
+    StoredRead hash = sha256_of_stored(std::get<StoredFile>(opened));
+    s.sha256 = std::move(hash.bytes);
+    s.sha256_error = std::move(hash.error);
 }
 
 void Daemon::build_broker() {
     broker_ = std::make_unique<BrokerSession>(
         io_, opt_.config,
-        BrokerSession::Hooks{[this](const std::string& leaf, const std::string& p, bool r) {
-                                 on_control(leaf, p, r);
-                             },
-                             [this](bool up, const std::string& reason) { on_broker(up, reason); },
-                             [this](const std::string& error) { record_error(error); },
-                             [this](const std::string& file, bool in_outbox) {
-                                 retention_->set_undelivered(file, in_outbox);
-                             }},
+        BrokerSession::Hooks{
+            [this](const std::string& leaf, const std::string& p, bool r) {
+                on_control(leaf, p, r);
+            },
+            [this](bool up, const std::string& reason) { on_broker(up, reason); },
+            [this](const std::string& error) { record_error(error); },
+            [this](const std::string& file, bool in_outbox) { set_undelivered(file, in_outbox); },
+            [this](const std::string& file, bool pending) { set_undelivered(file, pending); }},
         paho_link_factory(io_));
     commands_ = std::make_unique<CommandHandler>(
         CommandHandler::Hooks{[this](const OperatorCommand& cmd, const std::string& source) {

@@ -98,6 +98,10 @@ CommandResult Daemon::run_command(const op::Raw& c) {
     return CommandResult::success();
 }
 
+CommandResult Daemon::run_command(const op::Fetch& c) {
+    return broker_->fetch(c);
+}
+
 // No capture while the endstops are being found: the capture driver holds the
 // cycle (mode and sweep plan kept) and releases it when homing ends.
 std::optional<std::string> Daemon::run_homing() {

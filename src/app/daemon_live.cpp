@@ -133,6 +133,8 @@ void Daemon::apply_live(const Config& next) {
     capture_->set_rehome_on_recovery(next.health.rehome_on_recovery);
     pool_->set_jxl(encoder_pool_settings(next, {}).jxl);
     preview_->set(preview_settings(next));  // [delivery]; the QoS is read per publish
+    hash_saved_files_ = next.delivery.mode == DeliveryMode::Full;
+    broker_->set_image_limits(next);
     if (retention_) retention_->set_limits(retention_limits(next));
     spdlog::default_logger()->set_level(spdlog::level::from_str(next.log.level));
     clock_settings_ = clock_settings(next);

@@ -1,11 +1,14 @@
 #include "core/command_message.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <type_traits>
 
 #include "core/control_message.hpp"
+#include "core/fetch_request.hpp"
 
 namespace fg {
 namespace {
@@ -163,6 +166,32 @@ std::variant<std::optional<UnixMs>, std::string> read_ts(const Json& j) {
     return std::optional<UnixMs>{it->get<std::int64_t>()};
 }
 
+// {"cmd":"fetch","file":"RGB/1765572000123.jxl","chunks":[3,7]}: the file and the
+// indices checked by core/fetch_request.
+std::variant<OperatorCommand, std::string> read_fetch(const Json& j, const std::string& cmd) {
+    static const std::set<std::string> kFetch = {"cmd", "file", "chunks", "id", "ts"};
+    if (auto bad = unknown_field(j, cmd, kFetch)) return *bad;
+    const auto file = j.find("file");
+    if (file == j.end() || !file->is_string()) {
+        return std::string("fetch needs \"file\", a string such as \"RGB/1765572000123.jxl\"");
+    }
+    std::vector<std::int64_t> chunks;
+    if (const auto list = j.find("chunks"); list != j.end() && !list->is_null()) {
+        const std::string allowed = "an array of chunk indices (integers >= 0), e.g. [3, 7]";
+        if (!list->is_array()) return "\"chunks\" must be " + allowed;
+        for (const auto& item : *list) {
+            if (!item.is_number_integer()) return "\"chunks\" must be " + allowed;
+            chunks.push_back(item.is_number_unsigned()
+                                 ? static_cast<std::int64_t>(std::min<std::uint64_t>(
+                                       item.get<std::uint64_t>(), INT64_MAX))
+                                 : item.get<std::int64_t>());
+        }
+    }
+    auto fetch = make_fetch(file->get<std::string>(), chunks);
+    if (auto* bad = std::get_if<std::string>(&fetch)) return *bad;
+    return OperatorCommand{std::get<op::Fetch>(std::move(fetch))};
+}
+
 // The command named by `cmd` (a row of the one command table), its fields
 // checked (not the heading's range).
 std::variant<OperatorCommand, std::string> read_command(const Json& j, const std::string& cmd) {
@@ -172,6 +201,7 @@ std::variant<OperatorCommand, std::string> read_command(const Json& j, const std
     if (!spec || !spec->over_mqtt) {
         return "unknown cmd \"" + quoted_input(cmd) + "\"; allowed: " + allowed_cmds();
     }
+    if (spec->arg == CommandArg::File) return read_fetch(j, cmd);
     if (auto bad = unknown_field(j, cmd, spec->takes_heading() ? kPoint : kBare)) return *bad;
     if (!spec->takes_heading()) return spec->make(0.0, {});
     const auto it = j.find("heading");
@@ -265,6 +295,10 @@ std::string command_json(const OperatorCommand& command, const CommandId& id,
     OrderedJson j;
     j["cmd"] = command_name(command);
     if (const auto* p = std::get_if<op::Point>(&command)) j["heading"] = p->heading_deg;
+    if (const auto* f = std::get_if<op::Fetch>(&command)) {
+        j["file"] = f->file;
+        if (!f->chunks.empty()) j["chunks"] = f->chunks;
+    }
     if (!std::holds_alternative<std::monostate>(id)) j["id"] = id_json(id);
     if (ts) j["ts"] = *ts;
     return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);

@@ -26,7 +26,8 @@ enum class JxlEncoderChoice { Auto, Fast, Libjxl };
 
 /// [delivery] mode: what the tower sends of each saved image besides its CamEvent
 /// (docs/delivery.md). `full` (chunked files) is a later step of issue 14.
-enum class DeliveryMode { EventsOnly, Preview };  // "none", "preview" (None: an X11 macro)
+// "none", "preview", "full" (None: an X11 macro)
+enum class DeliveryMode { EventsOnly, Preview, Full };
 
 struct CameraConfig {
     std::string name;                      ///< from [camera.NAME]: RGB, ACR, NIR, ...
@@ -193,10 +194,12 @@ struct Config {
     } metrics;
     // Issue 14 (core/config_keys_delivery.cpp, docs/delivery.md).
     struct Delivery {
-        DeliveryMode mode = DeliveryMode::EventsOnly;  ///< [delivery] mode: none|preview, none
+        DeliveryMode mode = DeliveryMode::EventsOnly;  ///< [delivery] mode: none|preview|full
         int preview_px = 640;           ///< [delivery] preview_px: long side, px [32, 4096], 640
         double preview_distance = 2.0;  ///< [delivery] preview_distance: [0.1, 25], 2
         int preview_qos = 0;            ///< [delivery] preview_qos: 0|1, 0
+        int chunk_kb = 256;             ///< [delivery] chunk_kb: KiB per chunk [1, 65536], 256
+        int max_kbps = 0;  ///< [delivery] max_kbps: kbit/s of chunks [0, 10000000], 0 = no cap
     } delivery;
     struct Log {
         std::string level = "info";  ///< [log] level: trace|debug|info|warn|error|critical|off

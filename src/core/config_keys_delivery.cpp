@@ -6,23 +6,15 @@ namespace fg::config {
 
 namespace {
 
-// `full` is a word of issue 14's contract but not built yet: say so instead of the
-// generic "must be one of", so an operator does not hunt for a typo.
 GlobalKey mode_key() {
-    auto spec = enum_key<Config>(
+    return enum_key<Config>(
         {"delivery", "mode", "",
-         "what is sent of each saved image besides its CamEvent: none, or preview (a small "
-         "JPEG XL on Preview/<camera>)"},
+         "what is sent of each saved image besides its CamEvent: none, preview (a small JPEG XL "
+         "on Preview/<camera>) or full (the file itself, in chunks on Image/<camera>)"},
         std::vector<std::pair<std::string, DeliveryMode>>{{"none", DeliveryMode::EventsOnly},
-                                                          {"preview", DeliveryMode::Preview}},
+                                                          {"preview", DeliveryMode::Preview},
+                                                          {"full", DeliveryMode::Full}},
         [](Config& c) -> DeliveryMode& { return c.delivery.mode; }, "none");
-    spec.set = [generic = spec.set, allowed = spec.allowed](
-                   Config& c, std::string_view v) -> std::optional<std::string> {
-        if (iequals(v, "full"))
-            return "must be " + allowed + " (full, chunked file delivery, is not built yet)";
-        return generic(c, v);
-    };
-    return spec;
 }
 
 }  // namespace
@@ -41,6 +33,14 @@ std::vector<GlobalKey> delivery_keys() {
         int_choice_key<Config>(
             {"delivery", "preview_qos", "", "MQTT QoS of the Preview messages (never retained)"},
             {0, 1}, [](Config& c) -> int& { return c.delivery.preview_qos; }),
+        int_key<Config>({"delivery", "chunk_kb", "KiB",
+                         "size of each Image chunk (full mode and fetch), of files queued from "
+                         "now on"},
+                        1, 65536, [](Config& c) -> int& { return c.delivery.chunk_kb; }),
+        int_key<Config>({"delivery", "max_kbps", "kbit/s",
+                         "rate cap of the Image chunks (CamEvents and Status always go first); "
+                         "0 = no cap"},
+                        0, 10000000, [](Config& c) -> int& { return c.delivery.max_kbps; }),
     };
 }
 

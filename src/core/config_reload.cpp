@@ -127,6 +127,8 @@ std::vector<Row> delivery_rows() {
         FG_ROW(delivery, preview_px, delivery.preview_px, Live),
         FG_ROW(delivery, preview_distance, delivery.preview_distance, Live),
         FG_ROW(delivery, preview_qos, delivery.preview_qos, Live),
+        FG_ROW(delivery, chunk_kb, delivery.chunk_kb, Live),
+        FG_ROW(delivery, max_kbps, delivery.max_kbps, Live),
     };
 }
 

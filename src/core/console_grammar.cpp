@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/fetch_request.hpp"
 #include "core/text.hpp"
 
 namespace fg {
@@ -103,6 +104,12 @@ ConsoleParse parse_line(const CommandSpec& spec, Iter it, Iter last) {
     return ConsoleCommand{spec.make(0.0, arg)};
 }
 
+ConsoleParse parse_fetch(Iter it, Iter last) {
+    auto fetch = parse_fetch_words(rest_trimmed(it, last));
+    if (auto* bad = std::get_if<std::string>(&fetch)) return error("'fetch': " + *bad);
+    return ConsoleCommand{OperatorCommand{std::get<op::Fetch>(std::move(fetch))}};
+}
+
 ConsoleParse no_argument(const ConsoleWord& w, Iter it, Iter last, ConsoleCommand command) {
     const std::string_view arg = rest_trimmed(it, last);
     if (!arg.empty()) {
@@ -119,6 +126,8 @@ ConsoleParse parse_arguments(const ConsoleWord& w, Iter it, Iter last) {
                 return parse_heading(*spec, it, last);
             case CommandArg::Line:
                 return parse_line(*spec, it, last);
+            case CommandArg::File:
+                return parse_fetch(it, last);
             case CommandArg::None:
                 return no_argument(w, it, last, spec->make(0.0, {}));
         }

@@ -58,16 +58,12 @@ std::string ImageId::text() const {
     return tower + "/" + file();
 }
 
-std::optional<ImageId> parse_image_id(std::string_view id) {
-    const auto a = id.find('/');
-    if (a == std::string_view::npos) return std::nullopt;
-    const auto b = id.find('/', a + 1);
-    if (b == std::string_view::npos) return std::nullopt;
-    const std::string_view tower = id.substr(0, a);
-    const std::string_view camera = id.substr(a + 1, b - a - 1);
-    std::string_view name = id.substr(b + 1);
-    if (!config::is_name(tower, config::kMaxTowerName) ||
-        !config::is_name(camera, config::kMaxCameraName) || !name.ends_with(".jxl"))
+std::optional<ImageId> parse_stored_file(std::string_view file) {
+    const auto slash = file.find('/');
+    if (slash == std::string_view::npos) return std::nullopt;
+    const std::string_view camera = file.substr(0, slash);
+    std::string_view name = file.substr(slash + 1);
+    if (!config::is_name(camera, config::kMaxCameraName) || !name.ends_with(".jxl"))
         return std::nullopt;
     name.remove_suffix(4);
     if (name.empty() || name.size() > 19) return std::nullopt;
@@ -76,7 +72,17 @@ std::optional<ImageId> parse_image_id(std::string_view id) {
     UnixMs ms = 0;
     const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), ms);
     if (ec != std::errc{} || end != name.data() + name.size()) return std::nullopt;
-    return ImageId{std::string(tower), std::string(camera), ms};
+    return ImageId{"", std::string(camera), ms};
+}
+
+std::optional<ImageId> parse_image_id(std::string_view id) {
+    const auto slash = id.find('/');
+    if (slash == std::string_view::npos) return std::nullopt;
+    const std::string_view tower = id.substr(0, slash);
+    if (!config::is_name(tower, config::kMaxTowerName)) return std::nullopt;
+    auto parsed = parse_stored_file(id.substr(slash + 1));
+    if (parsed) parsed->tower = std::string(tower);
+    return parsed;
 }
 
 std::uint32_t chunk_count(std::uint64_t bytes, std::uint64_t chunk_bytes) {

@@ -45,6 +45,9 @@ struct ImageId {
 
 /// The id's parts, or nullopt when it is not `<tower>/<camera>/<ms>.jxl` with valid names.
 std::optional<ImageId> parse_image_id(std::string_view id);
+/// A saved image's path under the storage root, `<camera>/<ms>.jxl` (tower left empty), or
+/// nullopt: what a `fetch` may name, so no path of it can leave the root.
+std::optional<ImageId> parse_stored_file(std::string_view file);
 
 struct ChunkHeader {
     std::string id;

@@ -55,6 +55,10 @@ Json counters_json(const Counters& c) {
     j["undelivered_deleted"] = c.undelivered_deleted;
     j["previews_sent"] = c.previews_sent;
     j["previews_failed"] = c.previews_failed;
+    j["chunks_sent"] = c.chunks_sent;
+    j["chunk_bytes_sent"] = c.chunk_bytes_sent;
+    j["images_sent"] = c.images_sent;
+    j["chunks_failed"] = c.chunks_failed;
     return j;
 }
 
@@ -171,6 +175,7 @@ std::string to_json(const StatusReport& s) {
                     {"files", s.storage.files}};
     add_live_status(s.live, j);
     j["loop"] = {{"lag_ms", s.loop.last_ms}, {"lag_max_ms", s.loop.max_ms}};
+    j["image_backlog"] = s.image_backlog;  // issue 14; appended: the order is a contract
     return dump(j);
 }
 

@@ -71,6 +71,11 @@ struct Counters {
     // Issue 14, [delivery] mode = preview (docs/delivery.md):
     std::uint64_t previews_sent = 0;    ///< previews the link reported sent
     std::uint64_t previews_failed = 0;  ///< previews not made or not sent
+    // Issue 14, [delivery] mode = full and fetch (app/image_lane.hpp):
+    std::uint64_t chunks_sent = 0;       ///< Image chunks the broker acknowledged
+    std::uint64_t chunk_bytes_sent = 0;  ///< their image bytes
+    std::uint64_t images_sent = 0;       ///< files whose last queued chunk was acknowledged
+    std::uint64_t chunks_failed = 0;     ///< chunks dropped: file gone or unreadable, lane full
 };
 
 /// The storage root as Status reports it (issue 10): gauges, not counters.
@@ -138,6 +143,7 @@ struct StatusReport {
     std::map<std::string, std::size_t> queue_depths;
     std::size_t encoder_backlog = 0;  ///< frames queued for the encoders, every camera
     std::size_t outbox_depth = 0;
+    std::size_t image_backlog = 0;  ///< Image chunks waiting or in flight (issue 14)
     Counters counters;
     std::string last_error;  ///< empty: none
     double uptime_s = 0.0;

@@ -88,6 +88,10 @@ void add_counters(const Counters& c, Writer& w) {
          {c.undelivered_deleted, "images retention deleted before their CamEvent was delivered"}},
         {"previews_sent", {c.previews_sent, "previews handed to the broker link"}},
         {"previews_failed", {c.previews_failed, "previews not made or not sent"}},
+        {"chunks_sent", {c.chunks_sent, "image chunks the broker acknowledged"}},
+        {"chunk_bytes_sent", {c.chunk_bytes_sent, "image bytes in acknowledged chunks"}},
+        {"images_sent", {c.images_sent, "images whose last queued chunk was acknowledged"}},
+        {"chunks_failed", {c.chunks_failed, "image chunks dropped: file gone or unreadable"}},
     };
     for (const auto& [name, row] : rows)
         w.counter(name, row.second, static_cast<double>(row.first));
@@ -138,6 +142,8 @@ void add_state(const StatusReport& s, Writer& w) {
               static_cast<double>(s.broker.reconnects));
     w.gauge("outbox_events", "CamEvents waiting for the broker",
             static_cast<double>(s.outbox_depth));
+    w.gauge("image_backlog", "image chunks waiting for the broker",
+            static_cast<double>(s.image_backlog));
     w.gauge("outbox_bytes", "bytes of CamEvent JSON waiting for the broker",
             static_cast<double>(s.outbox_bytes));
     w.gauge("capture_held", "1 while capture is held (homing, fault, clock, no camera)",

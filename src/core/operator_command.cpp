@@ -19,6 +19,12 @@ OperatorCommand make_raw(double, std::string_view line) {
     return op::Raw{std::string(line)};
 }
 
+// The parsers check the file and the chunks first (core/fetch_request.hpp); this only
+// carries the already checked file name.
+OperatorCommand make_fetch(double, std::string_view file) {
+    return op::Fetch{std::string(file), {}};
+}
+
 // Index = the OperatorCommand alternative's index, so command_spec() is a lookup.
 constexpr std::array<CommandSpec, std::variant_size_v<OperatorCommand>> kTable = {{
     {"point", "", CommandArg::Heading, true,
@@ -32,6 +38,10 @@ constexpr std::array<CommandSpec, std::variant_size_v<OperatorCommand>> kTable =
      make_bare<op::Init>},
     {"raw", "", CommandArg::Line, false, "send the line CMD to the motor controller (logged)",
      make_raw},
+    {"fetch", "", CommandArg::File, true,
+     "send the saved image FILE (RGB/1765572000123.jxl) to the station in chunks; optional "
+     "chunk indices resend only those",
+     make_fetch},
 }};
 
 char lower(char c) {
@@ -52,6 +62,7 @@ std::string CommandSpec::usage() const {
     std::string s(name);
     if (arg == CommandArg::Heading) s += " HDG";
     if (arg == CommandArg::Line) s += " CMD";
+    if (arg == CommandArg::File) s += " FILE [CHUNK...]";
     return s;
 }
 

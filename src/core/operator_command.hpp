@@ -15,11 +15,15 @@
 //   capture                   yes        one capture cycle now, whatever the mode
 //   init                      yes        run the endstop-finding (homing) sequence
 //   raw             CMD       no         send the line CMD to the motor controller
+//   fetch           FILE      yes        send a saved image to the station in chunks
+//                                        (issue 14; JSON "file" and optional "chunks")
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace fg {
 
@@ -34,10 +38,16 @@ struct Init {};     ///< the endstop-finding sequence
 struct Raw {
     std::string line;  ///< sent to the motor controller verbatim (logged)
 };
+/// Send a saved image in chunks on Image/<camera>, whatever [delivery] mode says.
+struct Fetch {
+    std::string file;                   ///< `<camera>/<ms>.jxl` (core/fetch_request.hpp)
+    std::vector<std::uint32_t> chunks;  ///< ascending, no duplicates; empty: every chunk
+    bool operator==(const Fetch&) const = default;
+};
 }  // namespace op
 
 using OperatorCommand =
-    std::variant<op::Point, op::Sweep, op::Pause, op::Capture, op::Init, op::Raw>;
+    std::variant<op::Point, op::Sweep, op::Pause, op::Capture, op::Init, op::Raw, op::Fetch>;
 
 struct CommandResult {
     bool ok = true;
@@ -52,6 +62,7 @@ enum class CommandArg {
     None,
     Heading,  ///< a number of degrees ("point HDG", JSON "heading")
     Line,     ///< the rest of the line, verbatim ("raw CMD"; console only)
+    File,     ///< a saved image and optional chunk indices ("fetch FILE [CHUNK...]")
 };
 
 /// One row of the vocabulary.

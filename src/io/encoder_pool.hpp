@@ -43,6 +43,10 @@ struct SavedFrame {
     /// or why it could not be made.
     std::string preview{};
     std::string preview_error{};
+    /// Issue 14, [delivery] mode = full: the saved file's SHA-256 (empty: not hashed), or
+    /// why it could not be read back.
+    std::string sha256{};
+    std::string sha256_error{};
 };
 
 struct EncoderPoolSettings {

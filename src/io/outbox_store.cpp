@@ -123,6 +123,15 @@ std::string OutboxStore::append(const OutboxMessage& msg, const std::string& cam
     return {};
 }
 
+std::string OutboxStore::append_all(const std::vector<OutboxMessage>& msgs) {
+    std::string records;
+    for (const auto& m : msgs)
+        records += journal_message_record(m);
+    auto err = write_record(records, true);  // one write, one sync: all land or none
+    if (err.empty()) live_ += msgs.size();
+    return err;
+}
+
 std::string OutboxStore::note_announced(const std::string& camera, UnixMs unix_ms) {
     const std::string record = journal_announced_record(camera, unix_ms);
     if (record.empty()) return "camera name '" + camera + "' cannot be stored in the journal";

@@ -65,6 +65,8 @@ class OutboxStore {
     std::string append(const OutboxMessage& msg);
     /// The same, and records that it announces camera's file of unix_ms (see announced()).
     std::string append(const OutboxMessage& msg, const std::string& camera, UnixMs unix_ms);
+    /// Appends several messages in one write and one sync (a file's chunk records).
+    std::string append_all(const std::vector<OutboxMessage>& msgs);
     /// Records that camera's files up to unix_ms need no CamEvent (a start-up baseline).
     std::string note_announced(const std::string& camera, UnixMs unix_ms);
     /// Camera -> newest file timestamp whose CamEvent was journaled.

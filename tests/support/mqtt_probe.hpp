@@ -32,6 +32,8 @@ struct Received {
     std::string topic;
     std::string payload;
     bool retained = false;  ///< true when the broker sent it as a stored retained message
+    /// When it arrived (the wall clock, to compare with file times and CamEvent timestamps).
+    std::chrono::system_clock::time_point at = std::chrono::system_clock::now();
 };
 
 class MqttProbe {

@@ -1,5 +1,5 @@
 // [delivery] (issue 14, core/config_keys_delivery.cpp): defaults, every value refused
-// with what is allowed, `full` refused as not built yet, and every key applied live.
+// with what is allowed, and every key applied live.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -39,15 +39,27 @@ TEST(DeliveryConfig, PreviewModeAndItsSettingsAreRead) {
     EXPECT_EQ(c.delivery.preview_qos, 1);
 }
 
-TEST(DeliveryConfig, FullModeIsRefusedNamingTheAllowedValuesAndThatItIsNotBuiltYet) {
-    EXPECT_EQ(error_of("[delivery]\nmode = full\n"),
-              "config.ini:2: [delivery] mode = 'full': must be one of none, preview (full, "
-              "chunked file delivery, is not built yet)");
+TEST(DeliveryConfig, FullModeAndItsChunkSizeAndRateCapAreRead) {
+    const Config d = parse_config("", "config.ini", {});
+    EXPECT_EQ(d.delivery.chunk_kb, 256);
+    EXPECT_EQ(d.delivery.max_kbps, 0) << "no cap by default";
+    const Config c =
+        parse_config("[delivery]\nmode = full\nchunk_kb = 64\nmax_kbps = 512\n", "config.ini", {});
+    EXPECT_EQ(c.delivery.mode, DeliveryMode::Full);
+    EXPECT_EQ(c.delivery.chunk_kb, 64);
+    EXPECT_EQ(c.delivery.max_kbps, 512);
+}
+
+TEST(DeliveryConfig, AChunkSizeOrRateCapOutsideItsRangeIsRefused) {
+    EXPECT_THAT(error_of("[delivery]\nchunk_kb = 0\n"),
+                HasSubstr("[delivery] chunk_kb = '0': must be an integer in [1, 65536]"));
+    EXPECT_THAT(error_of("[delivery]\nmax_kbps = -1\n"),
+                HasSubstr("[delivery] max_kbps = '-1': must be an integer in [0, 10000000]"));
 }
 
 TEST(DeliveryConfig, AnUnknownModeIsRefusedNamingTheAllowedValues) {
     EXPECT_EQ(error_of("[delivery]\nmode = thumbnails\n"),
-              "config.ini:2: [delivery] mode = 'thumbnails': must be one of none, preview");
+              "config.ini:2: [delivery] mode = 'thumbnails': must be one of none, preview, full");
 }
 
 TEST(DeliveryConfig, APreviewSizeOutsideItsRangeIsRefused) {
@@ -72,12 +84,13 @@ TEST(DeliveryConfig, AQosOtherThanZeroOrOneIsRefused) {
 TEST(DeliveryConfig, EveryDeliveryKeyChangesLiveOnReload) {
     const Config a = parse_config("", "t.ini", {});
     const Config b = parse_config(
-        "[delivery]\nmode = preview\npreview_px = 320\npreview_distance = 3\npreview_qos = 1\n",
+        "[delivery]\nmode = preview\npreview_px = 320\npreview_distance = 3\npreview_qos = 1\n"
+        "chunk_kb = 16\nmax_kbps = 100\n",
         "t.ini", {});
     const ReloadPlan p = plan_reload(a, b);
-    EXPECT_EQ(p.live,
-              (std::vector<std::string>{"delivery.mode", "delivery.preview_px",
-                                        "delivery.preview_distance", "delivery.preview_qos"}));
+    EXPECT_EQ(p.live, (std::vector<std::string>{"delivery.mode", "delivery.preview_px",
+                                                "delivery.preview_distance", "delivery.preview_qos",
+                                                "delivery.chunk_kb", "delivery.max_kbps"}));
     EXPECT_TRUE(p.restart_needed.empty());
     EXPECT_EQ(merge_live(a, b).delivery.mode, DeliveryMode::Preview);
 }

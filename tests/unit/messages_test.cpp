@@ -111,7 +111,8 @@ TEST(Messages, StatusFieldsInOrder) {
             "serial_open",     "cameras_online", "queue_depths", "encoder_backlog", "outbox_depth",
             "counters",        "last_error",     "uptime_s",     "broker",          "outbox_bytes",
             "camera_counters", "sweep",          "homing",       "health",          "capture_held",
-            "storage",         "clock",          "reload",       "metrics",         "loop"}));
+            "storage",         "clock",          "reload",       "metrics",         "loop",
+            "image_backlog"}));
     EXPECT_EQ(j["tower"], "T01");
     EXPECT_EQ(j["version"], "0.1.0");
     EXPECT_EQ(j["mode"], "point");
@@ -162,14 +163,31 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
     EXPECT_EQ(j["cameras_online"]["NIR"], false);
     EXPECT_EQ(j["queue_depths"]["RGB"], 2);
     EXPECT_EQ(j["queue_depths"]["NIR"], 0);
-    EXPECT_EQ(keys(j["counters"]),
-              (Keys{"telemetry_lines",         "telemetry_rejected", "frames_saved",
-                    "frames_dropped",          "frames_failed",      "events_published",
-                    "events_dropped",          "cycles_completed",   "cycles_aborted",
-                    "serial_reopens",          "commands_refused",   "journal_records_skipped",
-                    "serial_commands_dropped", "backlog_waits",      "backlog_waits_expired",
-                    "backlog_wait_ms",         "images_deleted",     "bytes_deleted",
-                    "undelivered_deleted",     "previews_sent",      "previews_failed"}));
+    EXPECT_EQ(keys(j["counters"]), (Keys{"telemetry_lines",
+                                         "telemetry_rejected",
+                                         "frames_saved",
+                                         "frames_dropped",
+                                         "frames_failed",
+                                         "events_published",
+                                         "events_dropped",
+                                         "cycles_completed",
+                                         "cycles_aborted",
+                                         "serial_reopens",
+                                         "commands_refused",
+                                         "journal_records_skipped",
+                                         "serial_commands_dropped",
+                                         "backlog_waits",
+                                         "backlog_waits_expired",
+                                         "backlog_wait_ms",
+                                         "images_deleted",
+                                         "bytes_deleted",
+                                         "undelivered_deleted",
+                                         "previews_sent",
+                                         "previews_failed",
+                                         "chunks_sent",
+                                         "chunk_bytes_sent",
+                                         "images_sent",
+                                         "chunks_failed"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }

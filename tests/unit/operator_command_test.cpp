@@ -35,22 +35,27 @@ TEST(CommandTable, WordsAreFoundExactlyOrIgnoringCaseOnRequest) {
 }
 
 TEST(CommandTable, ListsShowTheArgumentsAndLeaveOutConsoleOnlyCommandsForMqtt) {
-    EXPECT_EQ(command_list(true, false), "point, sweep, pause, capture, init");
-    EXPECT_EQ(command_list(false, true), "point HDG, sweep, pause, capture, init, raw CMD");
+    EXPECT_EQ(command_list(true, false), "point, sweep, pause, capture, init, fetch");
+    EXPECT_EQ(command_list(false, true),
+              "point HDG, sweep, pause, capture, init, raw CMD, fetch FILE [CHUNK...]");
 }
 
 TEST(CommandTable, TheConsoleAndTheCommandJsonAcceptEveryRowTheyShould) {
     for (const CommandSpec& spec : command_table()) {
         const std::string word(spec.name);
-        const std::string line = word + (spec.arg == CommandArg::None ? "" : " 12");
+        const bool file = spec.arg == CommandArg::File;
+        const std::string line = word + (spec.arg == CommandArg::None ? ""
+                                         : file                       ? " RGB/1.jxl 3"
+                                                                      : " 12");
         const auto console = parse_console_line(line);
         ASSERT_TRUE(std::holds_alternative<ConsoleCommand>(console)) << line;
         const auto& cc = std::get<ConsoleCommand>(console);
         ASSERT_TRUE(std::holds_alternative<OperatorCommand>(cc)) << line;
         EXPECT_EQ(command_name(std::get<OperatorCommand>(cc)), spec.name);
 
-        const std::string json =
-            "{\"cmd\":\"" + word + "\"" + (spec.takes_heading() ? ",\"heading\":12" : "") + "}";
+        const std::string json = "{\"cmd\":\"" + word + "\"" +
+                                 (spec.takes_heading() ? ",\"heading\":12" : "") +
+                                 (file ? ",\"file\":\"RGB/1.jxl\"" : "") + "}";
         const auto parsed = parse_command(json);
         EXPECT_EQ(std::holds_alternative<CommandMessage>(parsed), spec.over_mqtt) << json;
     }
