@@ -153,11 +153,8 @@ void Daemon::send_image(const SavedFrame& s) {
 }
 
 void Daemon::set_undelivered(const std::string& file, bool undelivered) {
-    int& refs = undelivered_refs_[file];
-    const bool was = refs > 0;
-    refs = std::max(0, refs + (undelivered ? 1 : -1));
-    if (refs == 0) undelivered_refs_.erase(file);
-    if (was != (refs > 0)) retention_->set_undelivered(file, refs > 0);
+    const bool changed = undelivered ? pending_files_.hold(file) : pending_files_.release(file);
+    if (changed) retention_->set_undelivered(file, undelivered);
 }
 
 bool Daemon::send_preview(const SavedFrame& s) {

@@ -18,7 +18,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "app/broker_session.hpp"
@@ -38,6 +37,7 @@
 #include "core/messages.hpp"
 #include "core/operator_command.hpp"
 #include "core/operator_control.hpp"
+#include "core/pending_files.hpp"
 #include "core/rate_limiter.hpp"
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
@@ -178,9 +178,9 @@ class Daemon {
     /// [delivery] mode = full: the encoder workers hash each saved file for its chunks.
     std::atomic<bool> hash_saved_files_{false};
     std::filesystem::path storage_root_;  ///< [storage] root (restart-only): workers read it
-    /// Files whose CamEvent or image chunks are still to be delivered: how many of the two
-    /// hold each (retention keeps such files longest while any does).
-    std::unordered_map<std::string, int> undelivered_refs_;
+    /// Files whose CamEvent or image chunks are still to be delivered (retention keeps
+    /// such files longest while either is).
+    PendingFiles pending_files_;
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic

@@ -85,6 +85,17 @@ class Delivery : public TowerTest {
         return wait_until([&] { return saved().size() >= n; }, timeout);
     }
 
+    // The seq of every CamEvent received, in arrival order (duplicates too): for a failure.
+    std::string arrivals() const {
+        std::string text = "arrivals (seq, retained):";
+        for (const auto& r : station_.messages()) {
+            if (r.topic != topic("CamEvent")) continue;
+            text += " " + std::to_string(Json::parse(r.payload).at("seq").get<std::uint64_t>()) +
+                    (r.retained ? "r" : "");
+        }
+        return text;
+    }
+
     // CamEvents received so far, duplicates (same id) dropped as a station would.
     std::vector<Json> events() const {
         std::vector<Json> v;
@@ -126,7 +137,7 @@ class Delivery : public TowerTest {
             const std::string cam = e.at("camera");
             EXPECT_GT(e.at("timestamp").get<long long>(), last_ts[cam]) << "out of order: " << e;
             last_ts[cam] = e.at("timestamp");
-            EXPECT_GT(e.at("seq").get<std::uint64_t>(), last_seq) << e;
+            EXPECT_GT(e.at("seq").get<std::uint64_t>(), last_seq) << e << "\n" << arrivals();
             last_seq = e.at("seq");
             EXPECT_EQ(e.at("id"), "T01/" + e.at("file").get<std::string>());
         }
