@@ -40,6 +40,7 @@
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/instance_lock.hpp"
+#include "io/panorama_maker.hpp"
 #include "io/preview_encoder.hpp"
 #include "io/saved_file_scan.hpp"
 #include "io/serial_link.hpp"
@@ -107,6 +108,8 @@ class Daemon {
     /// [delivery] mode = preview: publishes the frame's preview; true when it was sent.
     bool send_preview(const SavedFrame& saved);
     void on_encode_failed(const std::string& camera, const std::string& error);
+    /// Issue 14: a panorama an encoder worker made (app/daemon_panorama.cpp).
+    void on_panorama(const MadePanorama& made);
     void on_control(const std::string& leaf, const std::string& payload, bool retained);
     /// Carries out what the operator policy decided.
     CommandResult apply(const ControlAction& action);
@@ -169,6 +172,7 @@ class Daemon {
     bool storage_checked_ = false;             ///< the first sweep (the min_free warning) is done
     std::unique_ptr<FrameDisplay> display_;    // --display; before pool_: outlives its workers
     std::unique_ptr<PreviewEncoder> preview_;  // issue 14; before pool_: its workers call it
+    std::unique_ptr<PanoramaMaker> panorama_;  // issue 14; before pool_: its workers call it
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic

@@ -11,6 +11,7 @@
 
 #include "app/component_settings.hpp"
 #include "app/daemon.hpp"
+#include "app/panorama_settings.hpp"
 #include "app/rendered_scene.hpp"
 #include "core/backlog_wait.hpp"
 #include "core/config_check.hpp"
@@ -97,6 +98,8 @@ void Daemon::build_encoder_pool() {
     StorageRetention* retention = retention_.get();
     preview_ =
         std::make_unique<PreviewEncoder>(opt_.config.tower.name, preview_settings(opt_.config));
+    panorama_ =
+        std::make_unique<PanoramaMaker>(opt_.config.storage.root, panorama_settings(opt_.config));
     pool_ = std::make_unique<EncoderPool>(
         encoder_pool_settings(opt_.config, opt_.demo ? opt_.demo_file : std::string()),
         EncoderPool::Handlers{
@@ -115,8 +118,13 @@ void Daemon::build_encoder_pool() {
                 if (err == EROFS) boost::asio::post(io_, [this] { on_storage_read_only(); });
             },
             // After the full file is saved, before it is reported: the CamEvent says
-            // whether a preview exists (docs/delivery.md, "Order").
-            [p = preview_.get()](const Frame& f, SavedFrame& s) { p->attach(f, s); }});
+            // whether a preview exists (docs/delivery.md, "Order"). Then the frame's
+            // panorama tile; a lap it completes is composed and saved here, on the worker.
+            [this, p = preview_.get(), pano = panorama_.get()](const Frame& f, SavedFrame& s) {
+                p->attach(f, s);
+                if (auto made = pano->offer(f, s))
+                    boost::asio::post(io_, [this, m = std::move(*made)] { on_panorama(m); });
+            }});
 }
 
 void Daemon::build_broker() {

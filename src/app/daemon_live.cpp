@@ -8,6 +8,7 @@
 
 #include "app/component_settings.hpp"
 #include "app/daemon.hpp"
+#include "app/panorama_settings.hpp"
 #include "core/config_check.hpp"
 #include "core/config_reload.hpp"
 #include "core/metrics_format.hpp"
@@ -133,6 +134,7 @@ void Daemon::apply_live(const Config& next) {
     capture_->set_rehome_on_recovery(next.health.rehome_on_recovery);
     pool_->set_jxl(encoder_pool_settings(next, {}).jxl);
     preview_->set(preview_settings(next));  // [delivery]; the QoS is read per publish
+    panorama_->set(panorama_settings(next));
     if (retention_) retention_->set_limits(retention_limits(next));
     spdlog::default_logger()->set_level(spdlog::level::from_str(next.log.level));
     clock_settings_ = clock_settings(next);

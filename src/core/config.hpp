@@ -197,6 +197,10 @@ struct Config {
         int preview_px = 640;           ///< [delivery] preview_px: long side, px [32, 4096], 640
         double preview_distance = 2.0;  ///< [delivery] preview_distance: [0.1, 25], 2
         int preview_qos = 0;            ///< [delivery] preview_qos: 0|1, 0
+        // The panorama (docs/delivery.md "Panorama"), independent of `mode`:
+        bool panorama = true;       ///< [delivery] panorama: true|false, true
+        int panorama_height = 256;  ///< [delivery] panorama_height: tile rows, px [32, 2048], 256
+        int panorama_keep = 48;  ///< [delivery] panorama_keep: newest kept per camera [1, 100000]
     } delivery;
     struct Log {
         std::string level = "info";  ///< [log] level: trace|debug|info|warn|error|critical|off

@@ -7,6 +7,7 @@
 #include "core/config_keys.hpp"
 #include "core/config_values.hpp"
 #include "core/cycle_settings.hpp"
+#include "core/panorama_message.hpp"  // kPanoramaFolder
 #include "core/sweep_plan_config.hpp"
 #include "core/sweep_plan_travel.hpp"
 #include "core/time.hpp"
@@ -39,6 +40,11 @@ void check_camera(const Config& c, std::size_t i, const RunContext& run, Problem
     if (!config::is_name(cam.name, config::kMaxCameraName))
         out.push_back(
             {section, "", "camera name '" + cam.name + "' must match [A-Za-z0-9_-]{1,16}"});
+    if (config::iequals(cam.name, kPanoramaFolder))  // <root>/panorama/ holds the panoramas
+        out.push_back({section, "",
+                       "camera name '" + cam.name +
+                           "' is reserved: <root>/panorama/ holds the panoramas "
+                           "(docs/delivery.md); choose another name"});
     for (std::size_t j = 0; j < i; ++j)
         if (c.cameras[j].name == cam.name)
             out.push_back({section, "", "[" + section + "] appears twice"});

@@ -41,6 +41,19 @@ std::vector<GlobalKey> delivery_keys() {
         int_choice_key<Config>(
             {"delivery", "preview_qos", "", "MQTT QoS of the Preview messages (never retained)"},
             {0, 1}, [](Config& c) -> int& { return c.delivery.preview_qos; }),
+        enum_key<Config>(
+            {"delivery", "panorama", "",
+             "after each lap of a [sweep] headings plan, one 360-degree strip per "
+             "camera, saved under <root>/panorama/ and retained on "
+             "Panorama/<camera>"},
+            std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
+            [](Config& c) -> bool& { return c.delivery.panorama; }, "true"),
+        int_key<Config>({"delivery", "panorama_height", "px",
+                         "the panorama's height: each stop's frame is shrunk to it"},
+                        32, 2048, [](Config& c) -> int& { return c.delivery.panorama_height; }),
+        int_key<Config>({"delivery", "panorama_keep", "",
+                         "panoramas kept per camera; older ones are deleted after each save"},
+                        1, 100000, [](Config& c) -> int& { return c.delivery.panorama_keep; }),
     };
 }
 

@@ -127,6 +127,11 @@ std::vector<Row> delivery_rows() {
         FG_ROW(delivery, preview_px, delivery.preview_px, Live),
         FG_ROW(delivery, preview_distance, delivery.preview_distance, Live),
         FG_ROW(delivery, preview_qos, delivery.preview_qos, Live),
+        // The encoder workers read the panorama settings per saved frame (a changed
+        // height starts the laps afresh).
+        FG_ROW(delivery, panorama, delivery.panorama, Live),
+        FG_ROW(delivery, panorama_height, delivery.panorama_height, Live),
+        FG_ROW(delivery, panorama_keep, delivery.panorama_keep, Live),
     };
 }
 

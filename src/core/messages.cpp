@@ -55,6 +55,8 @@ Json counters_json(const Counters& c) {
     j["undelivered_deleted"] = c.undelivered_deleted;
     j["previews_sent"] = c.previews_sent;
     j["previews_failed"] = c.previews_failed;
+    j["panoramas_saved"] = c.panoramas_saved;
+    j["panoramas_failed"] = c.panoramas_failed;
     return j;
 }
 

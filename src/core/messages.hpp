@@ -71,6 +71,9 @@ struct Counters {
     // Issue 14, [delivery] mode = preview (docs/delivery.md):
     std::uint64_t previews_sent = 0;    ///< previews the link reported sent
     std::uint64_t previews_failed = 0;  ///< previews not made or not sent
+    // Issue 14, the panorama (docs/delivery.md "Panorama"):
+    std::uint64_t panoramas_saved = 0;   ///< panoramas saved under <root>/panorama/
+    std::uint64_t panoramas_failed = 0;  ///< a tile or strip not made or saved, or not published
 };
 
 /// The storage root as Status reports it (issue 10): gauges, not counters.

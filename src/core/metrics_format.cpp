@@ -88,6 +88,9 @@ void add_counters(const Counters& c, Writer& w) {
          {c.undelivered_deleted, "images retention deleted before their CamEvent was delivered"}},
         {"previews_sent", {c.previews_sent, "previews handed to the broker link"}},
         {"previews_failed", {c.previews_failed, "previews not made or not sent"}},
+        {"panoramas_saved", {c.panoramas_saved, "panoramas saved under the storage root"}},
+        {"panoramas_failed",
+         {c.panoramas_failed, "panorama tiles or strips not made or saved, or not published"}},
     };
     for (const auto& [name, row] : rows)
         w.counter(name, row.second, static_cast<double>(row.first));

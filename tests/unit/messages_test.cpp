@@ -169,7 +169,8 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
                     "serial_reopens",          "commands_refused",   "journal_records_skipped",
                     "serial_commands_dropped", "backlog_waits",      "backlog_waits_expired",
                     "backlog_wait_ms",         "images_deleted",     "bytes_deleted",
-                    "undelivered_deleted",     "previews_sent",      "previews_failed"}));
+                    "undelivered_deleted",     "previews_sent",      "previews_failed",
+                    "panoramas_saved",         "panoramas_failed"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }

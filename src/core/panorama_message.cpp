@@ -1,0 +1,90 @@
+#include "core/panorama_message.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/config_keys.hpp"    // kMaxCameraName
+#include "core/config_values.hpp"  // is_name
+
+namespace fg {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+bool read_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
+    const auto it = j.find(name);
+    if (it == j.end() || !it->is_number_unsigned()) {
+        error = std::string("panorama header: \"") + name + "\" must be an integer >= 0";
+        return false;
+    }
+    out = it->get<std::uint64_t>();
+    return true;
+}
+
+bool read_stops(const Json& j, std::vector<double>& out, std::string& error) {
+    const auto it = j.find("stops");
+    if (it != j.end() && it->is_array()) {
+        for (const auto& s : *it) {
+            if (!s.is_number()) break;
+            out.push_back(s.get<double>());
+        }
+        if (out.size() == it->size()) return true;
+    }
+    error = "panorama header: \"stops\" must be an array of headings in degrees";
+    return false;
+}
+
+}  // namespace
+
+std::string panorama_payload(PanoramaHeader header, std::string_view jxl) {
+    Json j;
+    j["camera"] = header.camera;
+    j["timestamp"] = header.timestamp;
+    j["width"] = header.width;
+    j["height"] = header.height;
+    j["bytes"] = jxl.size();
+    j["stops"] = header.stops;
+    j["lap"] = header.lap;
+    std::string out = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    out += '\n';
+    out.append(jxl);
+    return out;
+}
+
+std::optional<ParsedPanorama> parse_panorama_payload(std::string_view payload, std::string& error) {
+    const auto newline = payload.find('\n');
+    if (newline == std::string_view::npos) {
+        error = "panorama: no header line (expected one line of JSON, '\\n', then JPEG XL)";
+        return std::nullopt;
+    }
+    const Json j = Json::parse(payload.substr(0, newline), nullptr, false);
+    if (!j.is_object()) {
+        error = "panorama header: not a JSON object";
+        return std::nullopt;
+    }
+    ParsedPanorama p;
+    const auto cam = j.find("camera");
+    if (cam == j.end() || !cam->is_string() ||
+        !config::is_name(cam->get<std::string>(), config::kMaxCameraName)) {
+        error = "panorama header: \"camera\" must be a camera name ([A-Za-z0-9_-]{1,16})";
+        return std::nullopt;
+    }
+    p.header.camera = cam->get<std::string>();
+    std::uint64_t ts = 0, w = 0, h = 0;
+    if (!read_number(j, "timestamp", ts, error) || !read_number(j, "width", w, error) ||
+        !read_number(j, "height", h, error) || !read_number(j, "bytes", p.header.bytes, error) ||
+        !read_number(j, "lap", p.header.lap, error) || !read_stops(j, p.header.stops, error))
+        return std::nullopt;
+    p.header.timestamp = static_cast<UnixMs>(ts);
+    p.header.width = static_cast<std::uint32_t>(w);
+    p.header.height = static_cast<std::uint32_t>(h);
+    p.jxl = payload.substr(newline + 1);
+    if (p.jxl.size() != p.header.bytes) {
+        error = "panorama: header says " + std::to_string(p.header.bytes) + " bytes, " +
+                std::to_string(p.jxl.size()) + " follow";
+        return std::nullopt;
+    }
+    return p;
+}
+
+}  // namespace fg
