@@ -46,8 +46,8 @@ TEST(PanoramaLayout, TheSmallestSpacingAroundTheCircleSetsTheScale) {
 TEST(PanoramaLayout, UnevenSpacingLeavesGapsBetweenTheFartherStops) {
     const PanoramaLayout l = panorama_layout({0, 10, 90}, {50, 30});  // 5 px per degree
     EXPECT_EQ(l.width, 1800u);
-    EXPECT_EQ(l.left[1] + 50, 75u);   // ends at 10.5 x 5 ... the 10 deg tile: 25..75
-    EXPECT_EQ(l.left[2], 425u);       // 90 deg: 425..475, a gap from 75
+    EXPECT_EQ(l.left[1] + 50, 75u);  // ends at 10.5 x 5 ... the 10 deg tile: 25..75
+    EXPECT_EQ(l.left[2], 425u);      // 90 deg: 425..475, a gap from 75
 }
 
 TEST(PanoramaLayout, ASingleStopOrRepeatedHeadingsSpanTheWholeCircle) {
