@@ -3,7 +3,8 @@
 //   firegimbalctl [-c firegimbal.ini] [--broker URI] [--tower NAME] COMMAND
 //
 // The pieces: ctl_options (flags + the daemon's config file), ctl_client (the
-// MQTT connection), ctl_commands (Command + CommandAck), ctl_status, ctl_events.
+// MQTT connection), ctl_commands (Command + CommandAck), ctl_status, ctl_events,
+// ctl_panorama.
 //
 // Threads: main; Paho's (ctl_client); one thread that sigwait()s for SIGINT /
 // SIGTERM and wakes main through Client::interrupt(). The signals are blocked
@@ -20,6 +21,7 @@
 #include "ctl_commands.hpp"
 #include "ctl_events.hpp"
 #include "ctl_options.hpp"
+#include "ctl_panorama.hpp"
 #include "ctl_status.hpp"
 
 namespace {
@@ -38,6 +40,7 @@ sigset_t block_stop_signals() {
 int dispatch(const Options& o, Client& client) {
     if (o.command == "status") return run_status(o, client);
     if (o.command == "events") return run_events(o, client);
+    if (o.command == "panorama") return run_panorama(o, client);
     return run_command(o, client);
 }
 

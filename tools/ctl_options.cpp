@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/config.hpp"
+#include "core/config_keys.hpp"
 #include "core/config_parser.hpp"
+#include "core/config_values.hpp"
 #include "core/operator_command.hpp"
 
 namespace fg::ctl {
@@ -27,7 +29,8 @@ std::string usage() {
     }
     return u +
            "  firegimbalctl [options] status [--watch] [--json]\n"
-           "  firegimbalctl [options] events [--json]\n\n"
+           "  firegimbalctl [options] events [--json]\n"
+           "  firegimbalctl [options] panorama [--camera NAME] -o FILE.png\n\n"
            "Commands wait for the tower's CommandAck. Exit: 0 ok, 1 refused by the tower,\n"
            "64 usage, 69 broker unreachable, 75 no answer in time, 78 bad config file.\n\n"
            "Options";
@@ -35,7 +38,7 @@ std::string usage() {
 
 // ctl's own commands beside the MQTT rows of the command table.
 bool own_command(const std::string& word) {
-    return word == "status" || word == "events";
+    return word == "status" || word == "events" || word == "panorama";
 }
 
 std::string read_password(const std::string& path) {
@@ -94,7 +97,9 @@ void describe(Flags& f, Options& o) {
         "json", po::bool_switch(&o.json), "status/events: print the JSON, one line each")(
         "watch,w", po::bool_switch(&o.watch), "status: print every update")(
         "count,n", po::value<long>(), "status --watch / events: exit after N messages")(
-        "help,h", "print this help");
+        "camera", po::value(&o.camera), "panorama: this camera's (default: any camera's)")(
+        "output,o", po::value(&o.output), "panorama: the PNG file to write")("help,h",
+                                                                             "print this help");
     po::options_description hidden;
     hidden.add_options()("command", po::value(&o.command))("args", po::value(&o.args));
     f.all.add(f.visible).add(hidden);
@@ -126,7 +131,7 @@ void check(const Options& o) {
     const CommandSpec* spec = find_command(o.command);
     if (!own_command(o.command) && !(spec && spec->over_mqtt)) {
         throw CtlError(kExUsage, "unknown command '" + o.command + "': allowed " +
-                                     command_list(true, true) + ", status, events");
+                                     command_list(true, true) + ", status, events, panorama");
     }
     const bool heading = spec && spec->takes_heading();
     if (o.args.size() != (heading ? 1u : 0u)) {
@@ -137,6 +142,12 @@ void check(const Options& o) {
     if (!(o.timeout_s > 0.0 && o.timeout_s <= 86400.0)) {
         throw CtlError(kExUsage, "--timeout: allowed seconds in (0, 86400]");
     }
+    if (o.command == "panorama" && o.output.empty())
+        throw CtlError(kExUsage, "panorama needs -o FILE.png: where to write the panorama");
+    if (o.command != "panorama" && (!o.output.empty() || !o.camera.empty()))
+        throw CtlError(kExUsage, "--camera and -o are for panorama only");
+    if (!o.camera.empty() && !config::is_name(o.camera, config::kMaxCameraName))
+        throw CtlError(kExUsage, "--camera '" + o.camera + "': allowed [A-Za-z0-9_-]{1,16}");
     if (o.count && *o.count < 1) throw CtlError(kExUsage, "--count: allowed an integer >= 1");
     if (o.tower.empty()) throw CtlError(kExUsage, "--tower: must not be empty");
 }

@@ -48,6 +48,8 @@ struct Options {
     bool json = false;              ///< status/events: the raw JSON, one line each
     bool watch = false;             ///< status: keep printing every update
     std::optional<long> count;      ///< status --watch / events: stop after this many
+    std::string camera;             ///< panorama --camera: empty = any camera's
+    std::string output;             ///< panorama -o: the PNG file to write
     /// [mqtt] command_max_age_s of the config file: the MQTT 5 message expiry of a
     /// Command (the tower refuses it as expired after this anyway); 0 = none.
     double command_max_age_s = 120.0;
