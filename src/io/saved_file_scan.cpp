@@ -6,6 +6,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "core/panorama_message.hpp"  // kPanoramaFolder
+
 namespace fg {
 
 namespace {
@@ -58,6 +60,7 @@ std::map<std::string, std::vector<ListedFile>> scan_camera_folders(const fs::pat
         std::error_code e;
         const std::string name = entry.path().filename().string();
         if (name.starts_with(".") || entry.is_symlink(e) || !entry.is_directory(e)) continue;
+        if (name == kPanoramaFolder) continue;  // no camera has that name (config_check)
         auto& files = out[name];
         for (const auto& file : fs::directory_iterator(entry.path(), e)) {
             std::error_code fe;

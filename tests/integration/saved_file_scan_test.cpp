@@ -62,7 +62,7 @@ TEST_F(SavedFileScan, AFileThatIsNotJpegXlHasItsSizeAndAnErrorButNoDimensions) {
               std::string::npos);
 }
 
-TEST_F(SavedFileScan, ListsEveryCameraFolderButHiddenOnesSymlinksAndLooseFiles) {
+TEST_F(SavedFileScan, ListsEveryCameraFolderButHiddenOnesSymlinksLooseFilesAndThePanoramas) {
     fs::create_directories(root() / "RGB" / "sub");
     test::write_file(root() / "RGB" / "1.jxl", "a");
     test::write_file(root() / "RGB" / "2.jxl", "b");
@@ -71,6 +71,10 @@ TEST_F(SavedFileScan, ListsEveryCameraFolderButHiddenOnesSymlinksAndLooseFiles) 
     test::write_file(root() / ".outbox" / "3.jxl", "c");
     test::write_file(root() / "loose.jxl", "d");
     fs::create_directory_symlink(root() / "RGB", root() / "LINK");
+    // <root>/panorama/<camera>/: the panoramas, not a camera (docs/delivery.md "Panorama").
+    fs::create_directories(root() / "panorama" / "RGB");
+    test::write_file(root() / "panorama" / "RGB" / "4.jxl", "e");
+    test::write_file(root() / "panorama" / "5.jxl", "f");
     auto listing = list_camera_folders(root());
     for (auto& [camera, names] : listing)
         std::sort(names.begin(), names.end());
