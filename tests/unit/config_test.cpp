@@ -181,6 +181,9 @@ const std::vector<BadValue> kBadValues = {
     {"delivery", "preview_px", "31"},
     {"delivery", "preview_distance", "0"},
     {"delivery", "preview_qos", "2"},
+    {"delivery", "panorama", "maybe"},
+    {"delivery", "panorama_height", "31"},
+    {"delivery", "panorama_keep", "0"},
 };
 const std::set<std::string> kFreeText = {"mqtt.client_id",
                                          "mqtt.username",
