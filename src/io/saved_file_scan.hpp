@@ -18,7 +18,8 @@
 namespace fg {
 
 /// The camera folders (direct subfolders of root that are not hidden, not symlinks and
-/// not <root>/panorama, io/panorama_maker's, which retention leaves alone) and the names of the regular files in each. Empty when root does not exist.
+/// not <root>/panorama, io/panorama_maker's, which retention leaves alone) and the names of the
+/// regular files in each. Empty when root does not exist.
 std::map<std::string, std::vector<std::string>> list_camera_folders(
     const std::filesystem::path& root);
 
