@@ -129,7 +129,7 @@ TEST_F(PanoramaE2E, AfterOneLapOfTwelveStopsEachCameraHasAStripWithEachTileAtIts
     const double right = mad(placed, tile_of(3));
     const double neighbour = mad(placed, tile_of(4));
     // Here 3.1 (lossy coding of a 48 x 64 tile) against 9.0 for the next stop's frame:
-    // a tile one stop off would pass the bound.
+    // a tile one stop off would exceed the bound.
     constexpr double kBound = 5.5;
     EXPECT_LT(right, kBound) << "stop 3's tile is not its frame (the next stop's: " << neighbour
                              << ")";
