@@ -11,7 +11,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-bool read_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
+bool read_panorama_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
     const auto it = j.find(name);
     if (it == j.end() || !it->is_number_unsigned()) {
         error = std::string("panorama header: \"") + name + "\" must be an integer >= 0";
@@ -71,9 +71,12 @@ std::optional<ParsedPanorama> parse_panorama_payload(std::string_view payload, s
     }
     p.header.camera = cam->get<std::string>();
     std::uint64_t ts = 0, w = 0, h = 0;
-    if (!read_number(j, "timestamp", ts, error) || !read_number(j, "width", w, error) ||
-        !read_number(j, "height", h, error) || !read_number(j, "bytes", p.header.bytes, error) ||
-        !read_number(j, "lap", p.header.lap, error) || !read_stops(j, p.header.stops, error))
+    if (!read_panorama_number(j, "timestamp", ts, error) ||
+        !read_panorama_number(j, "width", w, error) ||
+        !read_panorama_number(j, "height", h, error) ||
+        !read_panorama_number(j, "bytes", p.header.bytes, error) ||
+        !read_panorama_number(j, "lap", p.header.lap, error) ||
+        !read_stops(j, p.header.stops, error))
         return std::nullopt;
     p.header.timestamp = static_cast<UnixMs>(ts);
     p.header.width = static_cast<std::uint32_t>(w);

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Later names (<ms>+1, ...) tried when <ms>.jxl exists (only after a clock step back).
-constexpr int kMaxNameAttempts = 100;
+constexpr int kMaxPanoramaNames = 100;
 
 std::optional<UnixMs> panorama_ms(const std::string& name) {
     if (!name.ends_with(".jxl") || name.size() <= 4 || name.size() > 23) return std::nullopt;
@@ -143,7 +143,7 @@ MadePanorama PanoramaMaker::finish(const std::string& camera, const PanoramaSett
         return made;
     }
     const fs::path folder = dir_ / camera;
-    for (int attempt = 0; attempt < kMaxNameAttempts && made.relative_path.empty(); ++attempt) {
+    for (int attempt = 0; attempt < kMaxPanoramaNames && made.relative_path.empty(); ++attempt) {
         const std::string name = std::to_string(made.unix_ms + attempt) + ".jxl";
         const WriteOutcome out = write_file_atomically(folder / name, jxl, file_ops_);
         if (out.status == WriteStatus::Exists) continue;

@@ -14,14 +14,14 @@ int cv_type(PixelFormat f) {
 }
 
 // A view of a tile's pixels (not a copy).
-cv::Mat view(const PanoramaTile& t) {
+cv::Mat tile_view(const PanoramaTile& t) {
     return cv::Mat(static_cast<int>(t.size.height), static_cast<int>(t.size.width),
                    cv_type(t.format), const_cast<std::uint8_t*>(t.pixels.data()));
 }
 
 // `tile` as `size` and `format`: the strip's.
 cv::Mat fitted(const PanoramaTile& tile, TileSize size, PixelFormat format) {
-    cv::Mat m = view(tile);
+    cv::Mat m = tile_view(tile);
     if (tile.size != size) {
         cv::Mat r;
         cv::resize(m, r, cv::Size(int(size.width), int(size.height)), 0, 0, cv::INTER_AREA);
@@ -52,7 +52,7 @@ PanoramaTile make_panorama_tile(const Frame& frame, TileSize size) {
     tile.unix_ms = frame.tag.unix_ms;
     tile.pixels.resize(static_cast<std::size_t>(size.width) * size.height *
                        static_cast<std::size_t>(channels(frame.format)));
-    cv::Mat dst = view(tile);  // writes into tile.pixels
+    cv::Mat dst = tile_view(tile);  // writes into tile.pixels
     if (frame.rotate == Rotation::Ccw90) {
         // Shrink in sensor orientation (fewer pixels to turn), then turn as the JPEG XL
         // orientation the saved file carries (JXL_ORIENT_ROTATE_90_CCW) shows it.
