@@ -144,6 +144,9 @@ void check(const Options& o) {
     }
     if (o.command == "panorama" && o.output.empty())
         throw CtlError(kExUsage, "panorama needs -o FILE.png: where to write the panorama");
+    const std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
+    if (o.command == "panorama" && !config::iequals(ext, ".png"))  // OpenCV picks by the name
+        throw CtlError(kExUsage, "-o '" + o.output + "': the file name must end in .png");
     if (o.command != "panorama" && (!o.output.empty() || !o.camera.empty()))
         throw CtlError(kExUsage, "--camera and -o are for panorama only");
     if (!o.camera.empty() && !config::is_name(o.camera, config::kMaxCameraName))

@@ -179,6 +179,9 @@ TEST_F(PanoramaE2E, FiregimbalctlPanoramaFailsClearlyWhenNoneIsRetained) {
     const CtlRun usage = ctl({"panorama"});
     EXPECT_EQ(usage.exit_code, 64) << usage.output;
     EXPECT_NE(usage.output.find("panorama needs -o FILE.png"), std::string::npos) << usage.output;
+    const CtlRun jpeg = ctl({"panorama", "-o", (dir_.path() / "p.jpg").string()});
+    EXPECT_EQ(jpeg.exit_code, 64) << jpeg.output;
+    EXPECT_NE(jpeg.output.find("the file name must end in .png"), std::string::npos) << jpeg.output;
 }
 
 }  // namespace
