@@ -20,6 +20,7 @@
 #include "ctl_client.hpp"
 #include "ctl_commands.hpp"
 #include "ctl_events.hpp"
+#include "ctl_fetch.hpp"
 #include "ctl_options.hpp"
 #include "ctl_panorama.hpp"
 #include "ctl_status.hpp"
@@ -40,6 +41,7 @@ sigset_t block_stop_signals() {
 int dispatch(const Options& o, Client& client) {
     if (o.command == "status") return run_status(o, client);
     if (o.command == "events") return run_events(o, client);
+    if (o.command == "fetch") return run_fetch(o, client);
     if (o.command == "panorama") return run_panorama(o, client);
     return run_command(o, client);
 }

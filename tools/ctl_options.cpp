@@ -22,7 +22,10 @@ std::string usage() {
         "firegimbalctl: operate a firegimbal tower over MQTT (docs/firegimbalctl.md)\n\n";
     for (const CommandSpec& spec : command_table()) {
         if (!spec.over_mqtt) continue;
-        const std::string word = spec.usage();
+        // ctl fetches whole files; single chunks are for a station's ingest.
+        const std::string word = spec.arg == CommandArg::File
+                                     ? std::string(spec.name) + " FILE [-o PATH]"
+                                     : spec.usage();
         u += "  firegimbalctl [options] " + word +
              std::string(word.size() < 12 ? 12 - word.size() : 1, ' ') + std::string(spec.help) +
              "\n";
@@ -98,8 +101,9 @@ void describe(Flags& f, Options& o) {
         "watch,w", po::bool_switch(&o.watch), "status: print every update")(
         "count,n", po::value<long>(), "status --watch / events: exit after N messages")(
         "camera", po::value(&o.camera), "panorama: this camera's (default: any camera's)")(
-        "output,o", po::value(&o.output), "panorama: the PNG file to write")("help,h",
-                                                                             "print this help");
+        "output,o", po::value(&o.output),
+        "fetch: the file to write, default FILE's name here; panorama: the PNG file")(
+        "help,h", "print this help");
     po::options_description hidden;
     hidden.add_options()("command", po::value(&o.command))("args", po::value(&o.args));
     f.all.add(f.visible).add(hidden);
@@ -134,7 +138,13 @@ void check(const Options& o) {
                                      command_list(true, true) + ", status, events, panorama");
     }
     const bool heading = spec && spec->takes_heading();
-    if (o.args.size() != (heading ? 1u : 0u)) {
+    if (spec && spec->arg == CommandArg::File) {
+        if (o.args.size() != 1u) {
+            throw CtlError(kExUsage,
+                           "fetch takes one FILE, e.g. fetch RGB/1765572000123.jxl (asking for "
+                           "single chunks is for a station's ingest)");
+        }
+    } else if (o.args.size() != (heading ? 1u : 0u)) {
         throw CtlError(kExUsage, heading ? o.command + " takes one heading in degrees, e.g. " +
                                                o.command + " 123.4"
                                          : o.command + " takes no argument");
@@ -147,8 +157,8 @@ void check(const Options& o) {
     const std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
     if (o.command == "panorama" && !config::iequals(ext, ".png"))  // OpenCV picks by the name
         throw CtlError(kExUsage, "-o '" + o.output + "': the file name must end in .png");
-    if (o.command != "panorama" && (!o.output.empty() || !o.camera.empty()))
-        throw CtlError(kExUsage, "--camera and -o are for panorama only");
+    if (o.command != "panorama" && !o.camera.empty())
+        throw CtlError(kExUsage, "--camera is for panorama only");
     if (!o.camera.empty() && !config::is_name(o.camera, config::kMaxCameraName))
         throw CtlError(kExUsage, "--camera '" + o.camera + "': allowed [A-Za-z0-9_-]{1,16}");
     if (o.count && *o.count < 1) throw CtlError(kExUsage, "--count: allowed an integer >= 1");
