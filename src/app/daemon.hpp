@@ -42,6 +42,7 @@
 #include "io/camera/camera.hpp"
 #include "io/encoder_pool.hpp"
 #include "io/instance_lock.hpp"
+#include "io/panorama_maker.hpp"
 #include "io/preview_encoder.hpp"
 #include "io/saved_file_scan.hpp"
 #include "io/serial_link.hpp"
@@ -109,6 +110,8 @@ class Daemon {
     /// [delivery] mode = preview: publishes the frame's preview; true when it was sent.
     bool send_preview(const SavedFrame& saved);
     void on_encode_failed(const std::string& camera, const std::string& error);
+    /// Issue 14: a panorama an encoder worker made (app/daemon_panorama.cpp).
+    void on_panorama(const MadePanorama& made);
     void on_control(const std::string& leaf, const std::string& payload, bool retained);
     /// Carries out what the operator policy decided.
     CommandResult apply(const ControlAction& action);
@@ -181,6 +184,7 @@ class Daemon {
     /// Files whose CamEvent or image chunks are still to be delivered (retention keeps
     /// such files longest while either is).
     PendingFiles pending_files_;
+    std::unique_ptr<PanoramaMaker> panorama_;  // issue 14; before pool_: its workers call it
     std::unique_ptr<EncoderPool> pool_;
     std::unique_ptr<BrokerSession> broker_;
     std::unique_ptr<CommandHandler> commands_;  ///< the JSON Command topic

@@ -200,6 +200,10 @@ struct Config {
         int preview_qos = 0;            ///< [delivery] preview_qos: 0|1, 0
         int chunk_kb = 256;             ///< [delivery] chunk_kb: KiB per chunk [1, 65536], 256
         int max_kbps = 0;  ///< [delivery] max_kbps: kbit/s of chunks [0, 10000000], 0 = no cap
+        // The panorama (docs/delivery.md "Panorama"), independent of `mode`:
+        bool panorama = true;       ///< [delivery] panorama: true|false, true
+        int panorama_height = 256;  ///< [delivery] panorama_height: tile rows, px [32, 2048], 256
+        int panorama_keep = 48;  ///< [delivery] panorama_keep: newest kept per camera [1, 100000]
     } delivery;
     struct Log {
         std::string level = "info";  ///< [log] level: trace|debug|info|warn|error|critical|off

@@ -41,6 +41,19 @@ std::vector<GlobalKey> delivery_keys() {
                          "rate cap of the Image chunks (CamEvents and Status always go first); "
                          "0 = no cap"},
                         0, 10000000, [](Config& c) -> int& { return c.delivery.max_kbps; }),
+        enum_key<Config>(
+            {"delivery", "panorama", "",
+             "after each lap of a [sweep] headings plan, one 360-degree strip per "
+             "camera, saved under <root>/panorama/ and retained on "
+             "Panorama/<camera>"},
+            std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
+            [](Config& c) -> bool& { return c.delivery.panorama; }, "true"),
+        int_key<Config>({"delivery", "panorama_height", "px",
+                         "the panorama's height: each stop's frame is shrunk to it"},
+                        32, 2048, [](Config& c) -> int& { return c.delivery.panorama_height; }),
+        int_key<Config>({"delivery", "panorama_keep", "",
+                         "panoramas kept per camera; older ones are deleted after each save"},
+                        1, 100000, [](Config& c) -> int& { return c.delivery.panorama_keep; }),
     };
 }
 

@@ -129,6 +129,11 @@ std::vector<Row> delivery_rows() {
         FG_ROW(delivery, preview_qos, delivery.preview_qos, Live),
         FG_ROW(delivery, chunk_kb, delivery.chunk_kb, Live),
         FG_ROW(delivery, max_kbps, delivery.max_kbps, Live),
+        // The encoder workers read the panorama settings per saved frame (a changed
+        // height starts the laps afresh).
+        FG_ROW(delivery, panorama, delivery.panorama, Live),
+        FG_ROW(delivery, panorama_height, delivery.panorama_height, Live),
+        FG_ROW(delivery, panorama_keep, delivery.panorama_keep, Live),
     };
 }
 

@@ -59,6 +59,8 @@ Json counters_json(const Counters& c) {
     j["chunk_bytes_sent"] = c.chunk_bytes_sent;
     j["images_sent"] = c.images_sent;
     j["chunks_failed"] = c.chunks_failed;
+    j["panoramas_saved"] = c.panoramas_saved;
+    j["panoramas_failed"] = c.panoramas_failed;
     return j;
 }
 

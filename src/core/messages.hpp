@@ -76,6 +76,9 @@ struct Counters {
     std::uint64_t chunk_bytes_sent = 0;  ///< their image bytes
     std::uint64_t images_sent = 0;       ///< files whose last queued chunk was acknowledged
     std::uint64_t chunks_failed = 0;     ///< chunks dropped: file gone or unreadable, lane full
+    // Issue 14, the panorama (docs/delivery.md "Panorama"):
+    std::uint64_t panoramas_saved = 0;   ///< panoramas saved under <root>/panorama/
+    std::uint64_t panoramas_failed = 0;  ///< a tile or strip not made or saved, or not published
 };
 
 /// The storage root as Status reports it (issue 10): gauges, not counters.

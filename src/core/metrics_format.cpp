@@ -92,6 +92,9 @@ void add_counters(const Counters& c, Writer& w) {
         {"chunk_bytes_sent", {c.chunk_bytes_sent, "image bytes in acknowledged chunks"}},
         {"images_sent", {c.images_sent, "images whose last queued chunk was acknowledged"}},
         {"chunks_failed", {c.chunks_failed, "image chunks dropped: file gone or unreadable"}},
+        {"panoramas_saved", {c.panoramas_saved, "panoramas saved under the storage root"}},
+        {"panoramas_failed",
+         {c.panoramas_failed, "panorama tiles or strips not made or saved, or not published"}},
     };
     for (const auto& [name, row] : rows)
         w.counter(name, row.second, static_cast<double>(row.first));

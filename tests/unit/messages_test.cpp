@@ -187,7 +187,9 @@ TEST(Messages, StatusCamerasQueuesAndCounters) {
                                          "chunks_sent",
                                          "chunk_bytes_sent",
                                          "images_sent",
-                                         "chunks_failed"}));
+                                         "chunks_failed",
+                                         "panoramas_saved",
+                                         "panoramas_failed"}));
     EXPECT_EQ(j["counters"]["telemetry_lines"], 10);
     EXPECT_EQ(j["counters"]["events_dropped"], 3);
 }
