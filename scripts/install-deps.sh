@@ -11,7 +11,7 @@ libpaho-mqttpp-dev libpaho-mqtt-dev libssl-dev
 libjxl-dev libjxl-tools
 libaravis-dev aravis-tools libusb-1.0-0-dev
 libinih-dev nlohmann-json3-dev libspdlog-dev libsystemd-dev
-libgtest-dev libgmock-dev libbenchmark-dev libjpeg62-turbo-dev
+libgtest-dev libgmock-dev libbenchmark-dev libjpeg62-turbo-dev libpng-dev
 systemd lintian dpkg-dev groff-base
 mosquitto mosquitto-clients
 iproute2 procps util-linux mount e2fsprogs openssl

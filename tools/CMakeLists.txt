@@ -2,10 +2,10 @@
 file(GLOB FG_CTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ctl_*.cpp)
 add_executable(firegimbalctl ${FG_CTL_SOURCES})
 target_link_libraries(firegimbalctl PRIVATE fg_core PahoMqttCpp::paho-mqttpp3 Boost::program_options)
-# `panorama` (ctl_panorama.cpp): libjxl's decoder, and OpenCV to write the PNG (not highgui).
-target_include_directories(firegimbalctl SYSTEM PRIVATE ${FG_OPENCV_INCLUDE_DIR})
-target_link_libraries(firegimbalctl PRIVATE PkgConfig::JXL ${FG_OPENCV_imgcodecs} ${FG_OPENCV_imgproc}
-                      ${FG_OPENCV_core})
+# `panorama` (ctl_panorama.cpp): libjxl's decoder, and libpng to write the PNG. Not OpenCV's
+# imgcodecs: it loads GDAL (13 -> 148 shared libraries, 12 -> 235 ms for every command).
+find_package(PNG REQUIRED)
+target_link_libraries(firegimbalctl PRIVATE PkgConfig::JXL PNG::PNG)
 install(TARGETS firegimbalctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Regenerates assets/test_smoke.jxl (scripts/make-test-smoke.sh, docs/demo-and-display.md).
 add_executable(make_test_smoke make_test_smoke.cpp)

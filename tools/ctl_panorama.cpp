@@ -2,11 +2,9 @@
 
 #include <jxl/decode.h>
 #include <jxl/decode_cxx.h>
+#include <png.h>
 
 #include <iostream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/messages.hpp"
@@ -16,9 +14,17 @@
 namespace fg::ctl {
 namespace {
 
+struct Pixels {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t channels = 1;  ///< 1 grey, 3 RGB
+    std::vector<std::uint8_t> data;
+    bool empty() const { return data.empty(); }
+};
+
 // The codestream's pixels as 8-bit grey or RGB (the panorama has no alpha and the
 // identity orientation); "" or what failed.
-std::string decode(std::string_view jxl, cv::Mat& out) {
+std::string decode(std::string_view jxl, Pixels& out) {
     JxlDecoderPtr dec = JxlDecoderMake(nullptr);
     if (!dec || JxlDecoderSubscribeEvents(dec.get(), JXL_DEC_BASIC_INFO | JXL_DEC_FULL_IMAGE) !=
                     JXL_DEC_SUCCESS)
@@ -33,15 +39,17 @@ std::string decode(std::string_view jxl, cv::Mat& out) {
                 if (JxlDecoderGetBasicInfo(dec.get(), &info) != JXL_DEC_SUCCESS)
                     return "JxlDecoderGetBasicInfo failed";
                 format.num_channels = info.num_color_channels == 1 ? 1 : 3;
-                out.create(static_cast<int>(info.ysize), static_cast<int>(info.xsize),
-                           format.num_channels == 1 ? CV_8UC1 : CV_8UC3);
+                out.width = info.xsize;
+                out.height = info.ysize;
+                out.channels = format.num_channels;
+                out.data.assign(std::size_t{out.width} * out.height * out.channels, 0);
                 break;
             case JXL_DEC_NEED_IMAGE_OUT_BUFFER: {
                 std::size_t need = 0;
                 if (out.empty() ||
                     JxlDecoderImageOutBufferSize(dec.get(), &format, &need) != JXL_DEC_SUCCESS ||
-                    need != out.total() * out.elemSize() ||
-                    JxlDecoderSetImageOutBuffer(dec.get(), &format, out.data, need) !=
+                    need != out.data.size() ||
+                    JxlDecoderSetImageOutBuffer(dec.get(), &format, out.data.data(), need) !=
                         JXL_DEC_SUCCESS)
                     return "libjxl refused the output buffer";
                 break;
@@ -56,6 +64,19 @@ std::string decode(std::string_view jxl, cv::Mat& out) {
                 return "not a valid JPEG XL codestream";
         }
     }
+}
+
+// libpng's simplified API: the whole image in one call, errors as text.
+std::string write_png(const std::string& path, const Pixels& p) {
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = p.width;
+    image.height = p.height;
+    image.format = p.channels == 1 ? PNG_FORMAT_GRAY : PNG_FORMAT_RGB;
+    if (png_image_write_to_file(&image, path.c_str(), 0, p.data.data(), 0, nullptr) != 0) return "";
+    std::string why = image.message;
+    png_image_free(&image);
+    return why.empty() ? "libpng failed" : why;
 }
 
 }  // namespace
@@ -80,19 +101,13 @@ int run_panorama(const Options& o, Client& client) {
     std::string error;
     const auto parsed = parse_panorama_payload(m->payload, error);
     if (!parsed) throw CtlError(kExUnavailable, "on " + m->topic + ": " + error);
-    cv::Mat image;
+    Pixels image;
     if (std::string err = decode(parsed->jxl, image); !err.empty())
         throw CtlError(kExUnavailable, "panorama on " + m->topic + ": " + err);
-    if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_RGB2BGR);  // OpenCV's order
-    bool written = false;
-    try {
-        written = cv::imwrite(o.output, image);
-    } catch (const cv::Exception& e) {
-        throw CtlError(kExUsage, "cannot write " + o.output + ": " + e.what());
-    }
-    if (!written) throw CtlError(kExUsage, "cannot write " + o.output + " as PNG");
-    std::cout << "wrote " << o.output << ": camera " << parsed->header.camera << ", " << image.cols
-              << "x" << image.rows << ", lap " << parsed->header.lap << ", "
+    if (std::string err = write_png(o.output, image); !err.empty())
+        throw CtlError(kExUsage, "cannot write " + o.output + " as PNG: " + err);
+    std::cout << "wrote " << o.output << ": camera " << parsed->header.camera << ", " << image.width
+              << "x" << image.height << ", lap " << parsed->header.lap << ", "
               << parsed->header.stops.size() << " stops, image " << parsed->header.timestamp
               << std::endl;
     return kExOk;
