@@ -7,6 +7,10 @@
 
 namespace fg {
 
+/// Slack added to a heading tolerance before comparing: a spread or distance computed
+/// from headings that sit exactly at the tolerance must not fail it by a rounding error.
+inline constexpr double kHeadingEpsilon = 1e-9;
+
 /// Width of the arc, centred on the first heading, that holds every heading (degrees).
 /// Never smaller than the true smallest arc, and equal to it whenever that arc is under
 /// 180 degrees, so "spread <= tolerance" is exact for any sane tolerance. 0 when empty.

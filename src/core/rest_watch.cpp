@@ -3,13 +3,6 @@
 #include "core/heading_spread.hpp"
 
 namespace fg {
-namespace {
-
-// Headings arrive as decimal text: a distance exactly at a tolerance still counts (as in
-// core/stationary_rule.cpp).
-constexpr double kHeadingEpsilon = 1e-9;
-
-}  // namespace
 
 void RestWatch::at_rest(double commanded, double heading, TimePoint now) {
     anchor_ = heading;

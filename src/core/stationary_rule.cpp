@@ -3,12 +3,6 @@
 #include "core/heading_spread.hpp"
 
 namespace fg {
-namespace {
-
-// Headings arrive as decimal text: let a spread exactly at the tolerance count as still.
-constexpr double kHeadingEpsilon = 1e-9;
-
-}  // namespace
 
 bool is_stationary(const std::deque<double>& headings, const MotorTelemetry& last,
                    const std::optional<double>& commanded, const CycleSettings& s) {
