@@ -16,3 +16,5 @@ target_link_libraries(scene_dump PRIVATE fg_sim)
 # fg-jxl-encode: one PNM file -> one .jxl with the daemon's encoder code (docs/fast-lossless.md).
 add_executable(fg-jxl-encode fg_jxl_encode.cpp pnm_file.cpp)
 target_link_libraries(fg-jxl-encode PRIVATE fg_io)
+# firegimbal-ingest: the station's archiver of chunked images (docs/ingest.md).
+add_subdirectory(ingest)

@@ -1,0 +1,52 @@
+#pragma once
+// firegimbal-ingest's MQTT 5 connection (Paho C++ async): a persistent session under a
+// stable client id (clean start off, session expiry [mqtt] session_expiry_s), so the
+// broker queues a worker's messages while it restarts; the subscriptions of
+// core/ingest_plan (shared with --group) renewed on every connect; reconnects on its own.
+//
+// Acknowledgement (docs/ingest.md "When a message is acknowledged"): Paho C sends a QoS 1
+// PUBACK when it reads the PUBLISH, before the message callback runs (it cannot be
+// delayed: no manual acks in Paho C/C++ 1.2). The callback therefore stages the message
+// synchronously: Paho reads no further message meanwhile, so at most the one in hand is
+// acknowledged and not yet on disk; the scan's fetch repairs that loss.
+//
+// Threads: the message callback and connected/lost handlers run on Paho's threads; the
+// callback calls OnMessage and blocks while it runs. connect_once/stop from the main
+// thread; send from any thread.
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "ingest_config.hpp"
+#include "ingest_worker.hpp"
+
+namespace mqtt {
+class async_client;
+}
+
+namespace fg::ingest {
+
+class IngestClient final : public FetchSender {
+  public:
+    using OnMessage = std::function<void(const std::string& topic, std::string_view payload)>;
+    IngestClient(const Settings& settings, OnMessage on_message);
+    ~IngestClient() override;
+
+    /// One connect attempt (with automatic reconnect from then on); the error or empty.
+    std::string connect_once(std::chrono::seconds timeout);
+    /// Disconnects (the session stays at the broker), waiting at most `timeout`.
+    void stop(std::chrono::milliseconds timeout);
+    bool send(const std::string& topic, const std::string& payload) override;
+
+  private:
+    class Listener;
+    const Settings& settings_;
+    OnMessage on_message_;
+    std::unique_ptr<Listener> subscribe_listener_;
+    std::unique_ptr<mqtt::async_client> client_;
+};
+
+}  // namespace fg::ingest

@@ -1,0 +1,61 @@
+#pragma once
+// One ingest worker's behaviour: what it does with each message (stage a chunk, note a
+// CamEvent, read a fetch's answer) and on each periodic scan of the staging area (claim
+// complete files, recover stale claims, ask towers for missing chunks, give up).
+// Decisions are core/ingest_plan's; the disk is StagingArea's; fetches go out through
+// a FetchSender (the MQTT client, or a test's fake).
+//
+// Threads: on_message runs on Paho's callback thread and does all its disk work before
+// returning (so Paho reads the next message only after this one is staged); scan runs
+// on the scan thread. The two share only the atomic counters and the disk, whose
+// protocol is safe between processes anyway. wait_idle() (any thread) returns once no
+// on_message is running and none will start (the shutdown's "finish the message in hand").
+
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "core/ingest_metrics.hpp"
+#include "core/ingest_plan.hpp"
+#include "assembler.hpp"
+#include "core/rate_limiter.hpp"
+#include "ingest_config.hpp"
+#include "staging_area.hpp"
+
+namespace fg::ingest {
+
+class FetchSender {
+  public:
+    virtual ~FetchSender() = default;
+    /// Publishes QoS 1 without waiting; false when not connected (nothing was sent).
+    virtual bool send(const std::string& topic, const std::string& payload) = 0;
+};
+
+class IngestWorker {
+  public:
+    IngestWorker(const Settings& settings, FetchSender& sender, Counters& counters);
+
+    void on_message(const std::string& topic, std::string_view payload, UnixMs now);
+    void scan(UnixMs now);
+    void wait_idle();
+
+  private:
+    void on_chunk(const Topic& topic, std::string_view payload, UnixMs now);
+    void on_cam_event(std::string_view payload, UnixMs now);
+    void on_fetch_ack(std::string_view payload);
+    void complete(const ImageId& id, UnixMs now);
+    void act(const StagingArea::Scanned& s, UnixMs now);
+    void fetch(const ImageId& id, const Fetch& f, UnixMs now);
+    void give_up(const ImageId& id, const std::string& why);
+    void reject(const std::string& why, TimePoint now);
+
+    const Settings& settings_;
+    FetchSender& sender_;
+    Counters& counters_;
+    StagingArea staging_;
+    std::mutex busy_;  ///< held by on_message; wait_idle takes it for good
+    bool stopped_ = false;
+    RateLimiter reject_log_{std::chrono::seconds(10)};  ///< on_message's thread only
+};
+
+}  // namespace fg::ingest
