@@ -82,8 +82,7 @@ std::optional<UnixMs> parse_staging_name(std::string_view name) {
 }
 
 std::string layout_text(const ChunkHeader& h) {
-    const nlohmann::ordered_json j = {
-        {"count", h.count}, {"bytes", h.bytes}, {"sha256", h.sha256}};
+    const nlohmann::ordered_json j = {{"count", h.count}, {"bytes", h.bytes}, {"sha256", h.sha256}};
     return j.dump() + "\n";
 }
 

@@ -42,14 +42,13 @@ std::string prometheus_text(const CounterValues& c, const std::string& worker) {
     counter("chunks_received", "Image chunks staged on disk.", c.chunks_received);
     counter("chunks_rejected", "Image chunks and CamEvents refused: bad header or topic.",
             c.chunks_rejected);
-    counter("duplicates", "Chunks already staged, or of an image already archived.",
-            c.duplicates);
+    counter("duplicates", "Chunks already staged, or of an image already archived.", c.duplicates);
     counter("hash_failures", "Assembled files whose SHA-256 or tiling was wrong (fetched again).",
             c.hash_failures);
     counter("fetches_sent", "fetch Commands sent to towers for missing chunks.", c.fetches_sent);
     counter("files_given_up", "Images given up after every fetch attempt.", c.files_given_up);
-    family(out, "staged_files", "gauge", "Images being staged (at the last scan).",
-           c.staged_files, l);
+    family(out, "staged_files", "gauge", "Images being staged (at the last scan).", c.staged_files,
+           l);
     return out;
 }
 

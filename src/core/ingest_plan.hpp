@@ -61,9 +61,9 @@ struct StagedFile {
 };
 
 struct FetchPolicy {
-    bool enabled = true;             ///< [ingest] fetch
-    Millis after{30'000};            ///< [ingest] fetch_after_s
-    std::uint32_t attempts = 5;      ///< [ingest] fetch_attempts
+    bool enabled = true;         ///< [ingest] fetch
+    Millis after{30'000};        ///< [ingest] fetch_after_s
+    std::uint32_t attempts = 5;  ///< [ingest] fetch_attempts
 };
 
 struct Wait {};

@@ -124,8 +124,8 @@ TEST_F(IngestE2E, ARestartInTheMiddleOfAFileLosesNoChunk) {
     tower_.publish(tower_.image_topic(id), chunks[0]);
     tower_.publish(tower_.image_topic(id), chunks[2]);
     const fs::path staged = archive() / ingest::staging_path(id);
-    ASSERT_TRUE(wait_until([&] { return fs::exists(staged / ingest::chunk_file_name(2, 2 * kChunk)); },
-                           10s));
+    ASSERT_TRUE(wait_until(
+        [&] { return fs::exists(staged / ingest::chunk_file_name(2, 2 * kChunk)); }, 10s));
     ASSERT_EQ(run.terminate(), 0) << run.log();
     // While it is away the broker keeps its session and queues what arrives.
     tower_.publish(tower_.image_topic(id), chunks[1]);
@@ -152,9 +152,9 @@ TEST_F(IngestE2E, SigtermExitsZeroAndTheMetricsFilePassesPromtool) {
             << name;
     EXPECT_NE(m.find("worker=\"ingest-test\""), std::string::npos);
     if (!fs::exists("/usr/bin/promtool")) GTEST_SKIP() << "promtool not installed";
-    Process promtool = Process::spawn(
-        {"/bin/sh", "-c", "promtool check metrics < '" + metrics().string() + "'"},
-        dir_.path() / "promtool.log");
+    Process promtool =
+        Process::spawn({"/bin/sh", "-c", "promtool check metrics < '" + metrics().string() + "'"},
+                       dir_.path() / "promtool.log");
     EXPECT_EQ(promtool.wait_exit(30s), 0) << read_file(dir_.path() / "promtool.log") << m;
 }
 

@@ -27,9 +27,9 @@ class IngestFetchE2E : public ::testing::Test {
         tower_.connect(broker_.uri());
     }
     IngestUnderTest ingest(const std::string& ingest_keys) {
-        write_file(dir_.path() / "ingest.ini",
-                   "[ingest]\n" + ingest_keys + "scan_interval_s = 0.1\n[metrics]\ntextfile = " +
-                       metrics().string() + "\ninterval_s = 0.1\n");
+        write_file(dir_.path() / "ingest.ini", "[ingest]\n" + ingest_keys +
+                                                   "scan_interval_s = 0.1\n[metrics]\ntextfile = " +
+                                                   metrics().string() + "\ninterval_s = 0.1\n");
         return IngestUnderTest({"-b", broker_.uri(), "--archive", archive().string(), "-c",
                                 (dir_.path() / "ingest.ini").string(), "--client-id", "fetch-test"},
                                dir_.path() / "ingest.log");

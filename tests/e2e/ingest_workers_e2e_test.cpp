@@ -3,7 +3,6 @@
 // exactly once, also when one worker is SIGKILLed in the middle and started again.
 
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <thread>
@@ -28,9 +27,10 @@ class IngestWorkersE2E : public ::testing::Test {
     }
     IngestUnderTest worker(const std::string& name) {
         const fs::path ini = dir_.path() / (name + ".ini");
-        write_file(ini, "[ingest]\nfetch_after_s = 1\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n"
-                        "[metrics]\ntextfile = " +
-                            metrics(name).string() + "\ninterval_s = 0.2\n");
+        write_file(ini,
+                   "[ingest]\nfetch_after_s = 1\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n"
+                   "[metrics]\ntextfile = " +
+                       metrics(name).string() + "\ninterval_s = 0.2\n");
         return IngestUnderTest({"-b", broker_.uri(), "--archive", archive().string(), "--group",
                                 "station", "-c", ini.string(), "--client-id", name},
                                dir_.path() / (name + ".log"));
@@ -88,8 +88,7 @@ TEST_F(IngestWorkersE2E, TwoWorkersShareTheLoadAndEveryFileArrivesExactlyOnce) {
     b.start();
     const auto ids = add_files(40, 1765572100000);
     publish(ids);
-    ASSERT_TRUE(wait_until([&] { return archived(ids) == ids.size(); }, 20s))
-        << a.log() << b.log();
+    ASSERT_TRUE(wait_until([&] { return archived(ids) == ids.size(); }, 20s)) << a.log() << b.log();
     expect_identical(ids);
     EXPECT_TRUE(wait_until([&] { return staging_empty(); }, 5s));
     ASSERT_EQ(a.terminate(), 0);

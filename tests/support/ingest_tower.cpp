@@ -23,7 +23,8 @@ FakeTower::~FakeTower() {
     changed_.notify_all();
     responder_.join();
     try {
-        if (client_ && client_->is_connected()) client_->disconnect()->wait_for(std::chrono::seconds(2));
+        if (client_ && client_->is_connected())
+            client_->disconnect()->wait_for(std::chrono::seconds(2));
     } catch (const mqtt::exception&) {
         // broker already gone
     }
@@ -31,9 +32,8 @@ FakeTower::~FakeTower() {
 
 void FakeTower::connect(const std::string& uri) {
     mqtt::create_options create(MQTTVERSION_3_1_1, 10000);
-    client_ = std::make_unique<mqtt::async_client>(uri, "fake-tower-" + tower_ + "-" +
-                                                            std::to_string(::getpid()),
-                                                   create, nullptr);
+    client_ = std::make_unique<mqtt::async_client>(
+        uri, "fake-tower-" + tower_ + "-" + std::to_string(::getpid()), create, nullptr);
     client_->set_message_callback(
         [this](mqtt::const_message_ptr m) { on_command(m->to_string()); });
     mqtt::connect_options opts;
@@ -87,10 +87,9 @@ std::string FakeTower::cam_event_topic() const {
 }
 
 std::string FakeTower::cam_event(const ImageId& id) const {
-    const nlohmann::ordered_json j = {{"tower", tower_},      {"camera", id.camera},
-                                      {"heading", 0},         {"timestamp", id.ms},
-                                      {"file", id.file()},    {"bytes", bytes(id).size()},
-                                      {"id", id.text()}};
+    const nlohmann::ordered_json j = {
+        {"tower", tower_},   {"camera", id.camera},       {"heading", 0},   {"timestamp", id.ms},
+        {"file", id.file()}, {"bytes", bytes(id).size()}, {"id", id.text()}};
     return j.dump();
 }
 

@@ -22,10 +22,11 @@ int error_code(std::string_view text, std::string* what = nullptr) {
 
 TEST(IngestConfig, KeysSetTheirSettings) {
     Settings s;
-    apply_ini("[ingest]\nfetch = off\nfetch_after_s = 0.5\nfetch_attempts = 2\n"
-              "claim_timeout_s = 5\n[metrics]\ntextfile = /m.prom\ninterval_s = 1\n"
-              "[mqtt]\nsession_expiry_s = 0\nusername = u\n",
-              "ingest.ini", s);
+    apply_ini(
+        "[ingest]\nfetch = off\nfetch_after_s = 0.5\nfetch_attempts = 2\n"
+        "claim_timeout_s = 5\n[metrics]\ntextfile = /m.prom\ninterval_s = 1\n"
+        "[mqtt]\nsession_expiry_s = 0\nusername = u\n",
+        "ingest.ini", s);
     EXPECT_FALSE(s.fetch.enabled);
     EXPECT_EQ(s.fetch.after, 500ms);
     EXPECT_EQ(s.fetch.attempts, 2u);
@@ -86,8 +87,8 @@ int usage_code(std::vector<std::string> args) {
 }
 
 TEST(IngestConfig, FlagsAndTheirErrorsExit64) {
-    const Cli cli = parse({"-b", "tcp://127.0.0.1:1883", "--archive", "/a", "--group", "g1",
-                           "--client-id", "w-1.a"});
+    const Cli cli = parse(
+        {"-b", "tcp://127.0.0.1:1883", "--archive", "/a", "--group", "g1", "--client-id", "w-1.a"});
     EXPECT_EQ(cli.settings.uris, (std::vector<std::string>{"tcp://127.0.0.1:1883"}));
     EXPECT_EQ(cli.settings.group, "g1");
     EXPECT_EQ(cli.settings.client_id, "w-1.a");

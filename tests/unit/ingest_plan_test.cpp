@@ -107,9 +107,9 @@ TEST(IngestPlan, SharedSubscriptionsCarryTheGroup) {
 
 TEST(IngestPlan, ACamEventNamesItsImageByIdOrTowerAndFile) {
     EXPECT_EQ(std::get<ImageId>(parse_cam_event(R"({"id":"T01/RGB/1765572000123.jxl"})")), kId);
-    EXPECT_EQ(std::get<ImageId>(parse_cam_event(
-                  R"({"tower":"T01","file":"RGB/1765572000123.jxl"})")),
-              kId);
+    EXPECT_EQ(
+        std::get<ImageId>(parse_cam_event(R"({"tower":"T01","file":"RGB/1765572000123.jxl"})")),
+        kId);
     EXPECT_TRUE(std::holds_alternative<std::string>(parse_cam_event(R"({"id":"../x/1.jxl"})")));
 }
 

@@ -18,7 +18,8 @@ using Outcome = Assembled::Outcome;
 Assembled assemble_claim(const fs::path& claim_dir, const ImageId& id, const fs::path& final_path) {
     const auto layout_text = read_small_file(claim_dir / kLayoutFile);
     const auto layout = layout_text ? parse_layout(*layout_text, id.text()) : std::nullopt;
-    if (!layout) return {Outcome::BadFile, 0, id.text() + ": the staged layout is missing or damaged"};
+    if (!layout)
+        return {Outcome::BadFile, 0, id.text() + ": the staged layout is missing or damaged"};
     ChunkAssembly assembly(*layout);
     std::error_code ec;
     for (fs::directory_iterator it(claim_dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -34,8 +35,8 @@ Assembled assemble_claim(const fs::path& claim_dir, const ImageId& id, const fs:
     if (ec) return {Outcome::Failed, 0, "listing " + claim_dir.string() + ": " + ec.message()};
     const ChunkAssembly::File file = assembly.assemble();
     if (!file.error.empty()) return {Outcome::BadFile, 0, file.error};
-    const auto bytes = std::span(reinterpret_cast<const std::uint8_t*>(file.bytes.data()),
-                                 file.bytes.size());
+    const auto bytes =
+        std::span(reinterpret_cast<const std::uint8_t*>(file.bytes.data()), file.bytes.size());
     const WriteOutcome out = write_file_atomically(final_path, bytes);
     switch (out.status) {
         case WriteStatus::Ok:

@@ -29,7 +29,8 @@ std::map<int, double> g_images_per_s;  // workers -> images/s, for the ratio
 
 double one_pass(int workers, std::size_t files, std::size_t file_bytes, std::uint64_t chunk) {
     // Unlimited queues: a worker that falls behind must not make mosquitto drop messages.
-    Mosquitto broker(Mosquitto::Options{false, true, {"max_queued_messages 0", "max_queued_bytes 0"}});
+    Mosquitto broker(
+        Mosquitto::Options{false, true, {"max_queued_messages 0", "max_queued_bytes 0"}});
     broker.start();
     TempDir dir("fg-ingest-bench");
     const fs::path archive = dir.path() / "archive";
@@ -63,7 +64,8 @@ double one_pass(int workers, std::size_t files, std::size_t file_bytes, std::uin
             return next == ids.size();
         },
         120s);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (auto& r : running)
         r->terminate();
     if (!done) throw std::runtime_error("ingest_bench: not every file arrived within 120 s");

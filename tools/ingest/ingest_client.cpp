@@ -32,8 +32,8 @@ mqtt::connect_options connect_options(const Settings& s) {
     // (and the ones in flight) for this client id while the worker is away.
     o.set_clean_start(false);
     // Paho takes the 32-bit unsigned value as int32_t (4294967295 = never expires).
-    o.set_properties(mqtt::properties{mqtt::property(mqtt::property::SESSION_EXPIRY_INTERVAL,
-                                                     static_cast<std::int32_t>(s.session_expiry_s))});
+    o.set_properties(mqtt::properties{mqtt::property(
+        mqtt::property::SESSION_EXPIRY_INTERVAL, static_cast<std::int32_t>(s.session_expiry_s))});
     o.set_keep_alive_interval(s.keepalive);
     o.set_connect_timeout(std::chrono::seconds(10));
     o.set_automatic_reconnect(std::chrono::seconds(1), std::chrono::seconds(30));

@@ -34,14 +34,16 @@ class IniApplier {
     IniApplier(const std::string& source, Settings& s) : source_(source), s_(s) {}
 
     void apply(const Entry& e) {
-        const std::string where = source_ + ": [" + e.section + "] " + e.key + " = '" + e.value + "'";
+        const std::string where =
+            source_ + ": [" + e.section + "] " + e.key + " = '" + e.value + "'";
         if (!seen_.insert(e.section + "." + e.key).second)
             throw IngestError(EX_CONFIG, where + ": the key is given twice");
         const auto number = [&](double lo, double hi, bool lo_open) {
             const auto v = config::parse_number(e.value);
             const config::Range r{lo, hi, lo_open, false};
             if (!v || !r.contains(*v))
-                throw IngestError(EX_CONFIG, where + ": must be a number of seconds in " + r.text());
+                throw IngestError(EX_CONFIG,
+                                  where + ": must be a number of seconds in " + r.text());
             return *v;
         };
         const auto integer = [&](long long lo, long long hi) {
@@ -66,7 +68,9 @@ class IniApplier {
                 static_cast<std::uint32_t>(integer(0, std::numeric_limits<std::uint32_t>::max()));
         } else if (k == "ingest.fetch") {
             const auto v = config::parse_bool(e.value);
-            if (!v) throw IngestError(EX_CONFIG, where + ": must be on or off (true/false, yes/no, 1/0)");
+            if (!v)
+                throw IngestError(EX_CONFIG,
+                                  where + ": must be on or off (true/false, yes/no, 1/0)");
             s_.fetch.enabled = *v;
         } else if (k == "ingest.fetch_after_s") {
             s_.fetch.after = ms_from_seconds(number(0, 86400, true));
@@ -150,16 +154,20 @@ Cli parse_cli(int argc, const char* const argv[]) {
     std::string uri, archive, config, group, client_id;
     po::options_description opts(
         "firegimbal-ingest: archive the images towers send in chunks (docs/ingest.md)\n\n"
-        "  firegimbal-ingest -b URI --archive DIR [--group NAME] [-c ingest.ini] [--client-id ID]\n\n"
+        "  firegimbal-ingest -b URI --archive DIR [--group NAME] [-c ingest.ini] [--client-id "
+        "ID]\n\n"
         "Exit: 0 after SIGTERM/SIGINT, 64 usage, 75 another process has this client id,\n"
         "78 bad ingest.ini.\n\nOptions");
-    opts.add_options()                                                                     //
-        ("help,h", po::bool_switch(&cli.help), "print this help")                          //
-        ("broker,b", po::value(&uri), "broker URI: tcp://host:port, ssl://...; a comma list for failover")  //
-        ("archive", po::value(&archive), "the archive folder (shared by every worker)")    //
-        ("group", po::value(&group), "share the load: MQTT 5 shared subscriptions $share/NAME/...")  //
-        ("config,c", po::value(&config), "ingest.ini: [mqtt], [ingest], [metrics] keys")   //
-        ("client-id", po::value(&client_id), "MQTT client id, stable across restarts (default firegimbal-ingest-<host>[-<group>])")  //
+    opts.add_options()                                             //
+        ("help,h", po::bool_switch(&cli.help), "print this help")  //
+        ("broker,b", po::value(&uri),
+         "broker URI: tcp://host:port, ssl://...; a comma list for failover")            //
+        ("archive", po::value(&archive), "the archive folder (shared by every worker)")  //
+        ("group", po::value(&group),
+         "share the load: MQTT 5 shared subscriptions $share/NAME/...")                   //
+        ("config,c", po::value(&config), "ingest.ini: [mqtt], [ingest], [metrics] keys")  //
+        ("client-id", po::value(&client_id),
+         "MQTT client id, stable across restarts (default firegimbal-ingest-<host>[-<group>])")  //
         ("log-level", po::value(&cli.settings.log_level), "trace, debug, info, warn, error");
     std::ostringstream help;
     help << opts;

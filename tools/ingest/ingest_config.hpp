@@ -40,15 +40,15 @@ struct Settings {
     std::string username;
     std::filesystem::path password_file;
     std::filesystem::path ca_file;
-    std::chrono::seconds keepalive{30};           ///< keepalive_s [5, 3600]
-    std::uint32_t session_expiry_s = 86'400;      ///< [0, 4294967295]; 0: no session kept
+    std::chrono::seconds keepalive{30};       ///< keepalive_s [5, 3600]
+    std::uint32_t session_expiry_s = 86'400;  ///< [0, 4294967295]; 0: no session kept
     // [ingest]
-    FetchPolicy fetch;                            ///< fetch, fetch_after_s, fetch_attempts
-    Millis claim_timeout{60'000};                 ///< claim_timeout_s (0, 86400]
-    Millis scan_interval{1'000};                  ///< scan_interval_s (0, 60]
+    FetchPolicy fetch;             ///< fetch, fetch_after_s, fetch_attempts
+    Millis claim_timeout{60'000};  ///< claim_timeout_s (0, 86400]
+    Millis scan_interval{1'000};   ///< scan_interval_s (0, 60]
     // [metrics]
-    std::filesystem::path metrics_textfile;       ///< textfile; empty: none written
-    Millis metrics_interval{5'000};               ///< interval_s (0, 3600]
+    std::filesystem::path metrics_textfile;  ///< textfile; empty: none written
+    Millis metrics_interval{5'000};          ///< interval_s (0, 3600]
 };
 
 /// Applies ingest.ini's text (named `source` in messages) to `s`. Throws IngestError(78).

@@ -59,7 +59,8 @@ void IngestWorker::on_chunk(const Topic& topic, std::string_view payload, UnixMs
             ++counters_.chunks_received;
             break;
     }
-    if (r.restarted) spdlog::info("{}: a chunk with another layout started the file over", id.text());
+    if (r.restarted)
+        spdlog::info("{}: a chunk with another layout started the file over", id.text());
     if (r.complete) complete(id, now);
 }
 
@@ -125,9 +126,9 @@ void IngestWorker::fetch(const ImageId& id, const Fetch& f, UnixMs now) {
         return;
     }
     ++counters_.fetches_sent;
-    spdlog::info("{}: fetch {} of {} sent ({})", id.text(), f.attempt, settings_.fetch.attempts,
-                 f.chunks.empty() ? std::string("whole file")
-                                  : std::to_string(f.chunks.size()) + " chunks");
+    spdlog::info(
+        "{}: fetch {} of {} sent ({})", id.text(), f.attempt, settings_.fetch.attempts,
+        f.chunks.empty() ? std::string("whole file") : std::to_string(f.chunks.size()) + " chunks");
 }
 
 void IngestWorker::give_up(const ImageId& id, const std::string& why) {

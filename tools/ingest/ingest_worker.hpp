@@ -15,9 +15,9 @@
 #include <string>
 #include <string_view>
 
+#include "assembler.hpp"
 #include "core/ingest_metrics.hpp"
 #include "core/ingest_plan.hpp"
-#include "assembler.hpp"
 #include "core/rate_limiter.hpp"
 #include "ingest_config.hpp"
 #include "staging_area.hpp"

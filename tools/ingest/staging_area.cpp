@@ -17,8 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 WriteOutcome write_bytes(const fs::path& p, std::string_view bytes, bool replace) {
-    const auto span =
-        std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    const auto span = std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     return write_file_durably(DurableTarget{p, replace, true, 0644}, span, FileOps::system());
 }
 
@@ -120,7 +119,8 @@ StagingArea::StageResult StagingArea::stage_chunk(const ImageId& id, const Image
 }
 
 std::string StagingArea::mark_expected(const ImageId& id, UnixMs now) {
-    const auto out = write_bytes(staging_dir(id) / kExpectedFile, time_mark_text("seen_ms", now), false);
+    const auto out =
+        write_bytes(staging_dir(id) / kExpectedFile, time_mark_text("seen_ms", now), false);
     return out.status == WriteStatus::Failed ? out.error : std::string();
 }
 
