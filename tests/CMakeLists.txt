@@ -186,3 +186,9 @@ target_link_libraries(ingest_config_test PRIVATE fg_ingest)
 foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test)
     add_dependencies(${t} firegimbal-ingest)
 endforeach()
+# ingest_bench's smoke pass (8 small files through one and two workers), like bench/'s.
+if(TARGET ingest_bench)
+    add_test(NAME bench.smoke.ingest_bench COMMAND ingest_bench --benchmark_min_time=0.001)
+    set_tests_properties(bench.smoke.ingest_bench PROPERTIES LABELS bench TIMEOUT 300
+                         ENVIRONMENT FG_BENCH_SMOKE=1 ${FG_FIXTURE_PROPERTIES})
+endif()

@@ -136,6 +136,21 @@ TEST_F(IngestE2E, ARestartInTheMiddleOfAFileLosesNoChunk) {
     EXPECT_EQ(run.terminate(), 0);
 }
 
+TEST_F(IngestE2E, ItReconnectsAndResubscribesWhenTheBrokerComesBack) {
+    auto run = ingest();
+    run.start();
+    broker_.stop();
+    broker_.start();  // the same port, no persistence: the session and subscriptions are gone
+    ASSERT_TRUE(wait_until([&] { return count_of(run.log(), "MQTT: subscribed") == 2; }, 15s))
+        << run.log();
+    tower_.connect(broker_.uri());
+    const ImageId id = tower_.add_file("RGB", 1765572000006, 3 * kChunk);
+    for (const auto& c : tower_.chunks(id))
+        tower_.publish(tower_.image_topic(id), c);
+    ASSERT_TRUE(wait_until([&] { return archived(id); }, 10s)) << run.log();
+    EXPECT_EQ(run.terminate(), 0);
+}
+
 TEST_F(IngestE2E, SigtermExitsZeroAndTheMetricsFilePassesPromtool) {
     auto run = ingest();
     run.start();

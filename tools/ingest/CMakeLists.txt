@@ -15,7 +15,5 @@ if(FG_BUILD_BENCHMARKS)
     add_executable(ingest_bench ingest_bench.cpp)
     target_link_libraries(ingest_bench PRIVATE fg_core fg_test_support benchmark::benchmark)
     add_dependencies(ingest_bench firegimbal-ingest)
-    add_test(NAME bench.smoke.ingest_bench COMMAND ingest_bench --benchmark_min_time=0.001)
-    set_tests_properties(bench.smoke.ingest_bench PROPERTIES LABELS bench TIMEOUT 300
-                         ENVIRONMENT FG_BENCH_SMOKE=1)
+    # Its smoke pass is in tests/CMakeLists.txt (this folder comes before enable_testing).
 endif()

@@ -130,6 +130,12 @@ void IngestClient::stop(std::chrono::milliseconds timeout) {
     } catch (const mqtt::exception& e) {
         spdlog::debug("MQTT: disconnect: {}", e.what());
     }
+    // No callback may start after this (one running now finishes: IngestWorker::wait_idle).
+    try {
+        client_->disable_callbacks();
+    } catch (const mqtt::exception& e) {
+        spdlog::debug("MQTT: disable_callbacks: {}", e.what());
+    }
 }
 
 bool IngestClient::send(const std::string& topic, const std::string& payload) {

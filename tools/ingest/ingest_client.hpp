@@ -37,7 +37,8 @@ class IngestClient final : public FetchSender {
 
     /// One connect attempt (with automatic reconnect from then on); the error or empty.
     std::string connect_once(std::chrono::seconds timeout);
-    /// Disconnects (the session stays at the broker), waiting at most `timeout`.
+    /// Disconnects (the session stays at the broker), waiting at most `timeout`; no
+    /// callback starts after it returns.
     void stop(std::chrono::milliseconds timeout);
     bool send(const std::string& topic, const std::string& payload) override;
 

@@ -76,6 +76,10 @@ void IngestWorker::on_cam_event(std::string_view payload, UnixMs now) {
 void IngestWorker::on_fetch_ack(std::string_view payload) {
     const auto ack = parse_fetch_ack(payload);
     if (!ack || ack->ok) return;
+    // Another worker may have given it up already, or its chunks came after all.
+    std::error_code ec;
+    if (staging_.archived(ack->id) || !std::filesystem::exists(staging_.staging_dir(ack->id), ec))
+        return;
     give_up(ack->id, "the tower refused the fetch: " + ack->error);
 }
 
