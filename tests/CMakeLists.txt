@@ -180,9 +180,10 @@ configure_file(test_properties.cmake.in test_properties.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/test_properties.cmake)
 
-# firegimbal-ingest (tools/ingest, docs/ingest.md): its config test links the program's
+# firegimbal-ingest (tools/ingest, docs/ingest.md): its config and staging tests link the program's
 # library; the e2e tests run the program.
 target_link_libraries(ingest_config_test PRIVATE fg_ingest)
+target_link_libraries(ingest_staging_test PRIVATE fg_ingest)
 foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test)
     add_dependencies(${t} firegimbal-ingest)
 endforeach()
