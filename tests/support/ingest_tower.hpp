@@ -11,6 +11,7 @@
 // Threads: Paho's callback only queues a received Command; the tower's own responder
 // thread publishes the answer (waiting for the broker there, never in the callback).
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -76,7 +77,7 @@ class FakeTower {
     mutable std::condition_variable changed_;
     std::deque<std::string> todo_;
     std::vector<std::string> fetches_;
-    bool answer_ = true;
+    std::atomic<bool> answer_{true};  // set by the test thread, read by Paho's
     bool stop_ = false;
     std::thread responder_;
 };
