@@ -151,6 +151,22 @@ TEST_F(IngestE2E, ItReconnectsAndResubscribesWhenTheBrokerComesBack) {
     EXPECT_EQ(run.terminate(), 0);
 }
 
+TEST_F(IngestE2E, ABrokerThatIsNotUpYetIsWaitedFor) {
+    broker_.stop();
+    auto run = ingest();
+    Process& p = run.process();
+    p = Process::spawn({bin_path("firegimbal-ingest"), "-b", broker_.uri(), "--archive",
+                        archive().string(), "--client-id", "ingest-test"},
+                       dir_.path() / "ingest.log");
+    ASSERT_TRUE(
+        wait_until([&] { return run.log().find("cannot connect") != std::string::npos; }, 10s));
+    EXPECT_TRUE(p.running());
+    broker_.start();
+    EXPECT_TRUE(wait_until([&] { return count_of(run.log(), "MQTT: subscribed") == 1; }, 15s))
+        << run.log();
+    EXPECT_EQ(run.terminate(), 0);
+}
+
 TEST_F(IngestE2E, SigtermExitsZeroAndTheMetricsFilePassesPromtool) {
     auto run = ingest();
     run.start();
