@@ -4,11 +4,10 @@
 // broker queues a worker's messages while it restarts; the subscriptions of
 // core/ingest_plan (shared with --group) renewed on every connect; reconnects on its own.
 //
-// Acknowledgement (docs/ingest.md "When a message is acknowledged"): Paho C sends a QoS 1
-// PUBACK when it reads the PUBLISH, before the message callback runs (it cannot be
-// delayed: no manual acks in Paho C/C++ 1.2). The callback therefore stages the message
-// synchronously: Paho reads no further message meanwhile, so at most the one in hand is
-// acknowledged and not yet on disk; the scan's fetch repairs that loss.
+// Acknowledgement (docs/ingest.md "When a message is acknowledged"): Paho C 1.3.12 sends
+// a QoS 1 PUBACK when the message callback returns (measured: no manual acks in Paho
+// C++ 1.2). The callback therefore stages the message synchronously: it is acknowledged
+// only once on disk, and Paho reads no further message meanwhile (back-pressure).
 //
 // Threads: the message callback and connected/lost handlers run on Paho's threads; the
 // callback calls OnMessage and blocks while it runs. connect_once/stop from the main

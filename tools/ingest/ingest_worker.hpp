@@ -6,7 +6,7 @@
 // a FetchSender (the MQTT client, or a test's fake).
 //
 // Threads: on_message runs on Paho's callback thread and does all its disk work before
-// returning (so Paho reads the next message only after this one is staged); scan runs
+// returning (Paho acknowledges the message, and reads the next, only then); scan runs
 // on the scan thread. The two share only the atomic counters and the disk, whose
 // protocol is safe between processes anyway. wait_idle() (any thread) returns once no
 // on_message is running and none will start (the shutdown's "finish the message in hand").
