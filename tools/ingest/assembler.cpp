@@ -9,13 +9,11 @@
 
 namespace fg::ingest {
 namespace {
-
 namespace fs = std::filesystem;
-using Outcome = Assembled::Outcome;
-
 }  // namespace
 
 Assembled assemble_claim(const fs::path& claim_dir, const ImageId& id, const fs::path& final_path) {
+    using Outcome = Assembled::Outcome;  // block scope: the sanitizer presets build in unity
     const auto layout_text = read_small_file(claim_dir / kLayoutFile);
     const auto layout = layout_text ? parse_layout(*layout_text, id.text()) : std::nullopt;
     if (!layout)

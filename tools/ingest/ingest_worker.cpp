@@ -4,9 +4,6 @@
 
 namespace fg::ingest {
 
-using Staged = StagingArea::Staged;
-using Outcome = Assembled::Outcome;
-
 IngestWorker::IngestWorker(const Settings& settings, FetchSender& sender, Counters& counters)
     : settings_(settings), sender_(sender), counters_(counters), staging_(settings.archive) {}
 
@@ -46,6 +43,7 @@ void IngestWorker::on_chunk(const Topic& topic, std::string_view payload, UnixMs
     const ImageChunk& chunk = std::get<ImageChunk>(parsed);
     const ImageId id = *parse_image_id(chunk.header.id);
     if (auto why = chunk_topic_problem(topic, id); !why.empty()) return reject(why, Clock::now());
+    using Staged = StagingArea::Staged;
     const auto r = staging_.stage_chunk(id, chunk);
     switch (r.what) {
         case Staged::Archived:
@@ -86,6 +84,7 @@ void IngestWorker::on_fetch_ack(std::string_view payload) {
 void IngestWorker::complete(const ImageId& id, UnixMs now) {
     const auto claim = staging_.claim(id, now);
     if (!claim) return;  // another worker claimed it first
+    using Outcome = Assembled::Outcome;
     const Assembled a = assemble_claim(*claim, id, staging_.final_path(id));
     switch (a.outcome) {
         case Outcome::Archived:
