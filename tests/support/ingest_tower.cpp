@@ -204,13 +204,6 @@ std::string IngestUnderTest::log() const {
     return read_file(log_);
 }
 
-std::size_t count_of(const std::string& text, const std::string& needle) {
-    std::size_t n = 0;
-    for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
-        ++n;
-    return n;
-}
-
 double metric_value(const std::string& text, const std::string& name) {
     for (auto at = text.find("\n" + name + "{"); at != std::string::npos;
          at = text.find("\n" + name + "{", at + 1)) {

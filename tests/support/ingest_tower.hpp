@@ -25,6 +25,7 @@
 
 #include "core/image_chunk.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/tower_under_test.hpp"  // count_of
 
 namespace mqtt {
 class async_client;
@@ -101,8 +102,6 @@ class IngestUnderTest {
     std::size_t subscribed_seen_ = 0;
 };
 
-/// How many times `needle` occurs in `text`.
-std::size_t count_of(const std::string& text, const std::string& needle);
 /// The value of a sample `name{...} value` in a Prometheus text; -1 when absent.
 double metric_value(const std::string& text, const std::string& name);
 
