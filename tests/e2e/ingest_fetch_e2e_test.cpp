@@ -51,8 +51,10 @@ class IngestFetchE2E : public ::testing::Test {
     FakeTower tower_{"T01", kChunk};
 };
 
+// fetch_after_s = 1 where the tower answers: its answer must come before a second fetch
+// would, also under ThreadSanitizer's slowness.
 TEST_F(IngestFetchE2E, ACamEventWithNoChunksFetchesTheWholeFileAndTheAnswerIsArchived) {
-    auto run = ingest("fetch_after_s = 0.3\n");
+    auto run = ingest("fetch_after_s = 1\n");
     run.start();
     const ImageId id = tower_.add_file("RGB", 1765572000010, 3 * kChunk + 5);
     tower_.publish(tower_.cam_event_topic(), tower_.cam_event(id));
@@ -68,7 +70,7 @@ TEST_F(IngestFetchE2E, ACamEventWithNoChunksFetchesTheWholeFileAndTheAnswerIsArc
 }
 
 TEST_F(IngestFetchE2E, OnlyTheMissingMiddleChunkIsFetched) {
-    auto run = ingest("fetch_after_s = 0.3\n");
+    auto run = ingest("fetch_after_s = 1\n");
     run.start();
     const ImageId id = tower_.add_file("NIR", 1765572000011, 2 * kChunk + 100);
     const auto chunks = tower_.chunks(id);
@@ -102,7 +104,7 @@ TEST_F(IngestFetchE2E, AnUnansweredFileIsGivenUpAfterItsAttemptsAndMovedToFailed
 }
 
 TEST_F(IngestFetchE2E, AFetchTheTowerRefusesGivesTheFileUpAtOnce) {
-    auto run = ingest("fetch_after_s = 0.2\n");
+    auto run = ingest("fetch_after_s = 1\n");
     run.start();
     // Announced, but the tower has no such file (deleted by retention, say).
     const ImageId id{"T01", "RGB", 1765572000013};
@@ -110,7 +112,7 @@ TEST_F(IngestFetchE2E, AFetchTheTowerRefusesGivesTheFileUpAtOnce) {
     ASSERT_TRUE(wait_until([&] { return fs::exists(archive() / ingest::failed_path(id)); }, 10s))
         << run.log();
     EXPECT_EQ(tower_.fetches().size(), 1u);
-    EXPECT_NE(run.log().find("no such file"), std::string::npos);
+    EXPECT_NE(run.log().find("the tower refused the fetch: no such file"), std::string::npos);
     EXPECT_EQ(run.terminate(), 0);
 }
 
@@ -123,7 +125,7 @@ TEST_F(IngestFetchE2E, AHashMismatchDropsTheChunksCountsAndFetchesTheFileAgain) 
     chunks[1].back() ^= 0x5a;
     tower_.publish(tower_.image_topic(id), chunks[0]);
     tower_.publish(tower_.image_topic(id), chunks[1]);
-    // The refetch is sent at once (not after fetch_after_s), for the whole file.
+    // The refetch goes out at the next scan (not after fetch_after_s), for the whole file.
     ASSERT_TRUE(tower_.wait_fetches(1, 10s)) << run.log();
     EXPECT_FALSE(Json::parse(tower_.fetches()[0]).contains("chunks"));
     ASSERT_TRUE(wait_until([&] { return archived(id); }, 10s)) << run.log();

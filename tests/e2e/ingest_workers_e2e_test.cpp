@@ -116,10 +116,11 @@ TEST_F(IngestWorkersE2E, AWorkerKilledMidRunLosesNothingTheOtherAndItsRestartFin
     std::thread publisher([&] { publish(first); });
     const bool some = wait_until([&] { return archived(first) >= 5; }, 20s);
     a.process().signal(SIGKILL);
+    const std::size_t at_kill = archived(first);
     publisher.join();
     ASSERT_TRUE(some) << a.log();
     ASSERT_EQ(a.process().wait_exit(5s), 128 + SIGKILL);
-    EXPECT_LT(archived(first), first.size()) << "not killed mid-run";
+    EXPECT_LT(at_kill, first.size()) << "not killed mid-run";
     publish(second);
     // The same client id: the broker hands it its session (what it had in flight, what
     // queued meanwhile); a chunk it had acknowledged but not staged is fetched.

@@ -110,7 +110,7 @@ void IngestWorker::complete(const ImageId& id, UnixMs now) {
             if (prior >= settings_.fetch.attempts)
                 give_up(id, std::to_string(prior) + " fetches brought no file with the right hash");
             else if (settings_.fetch.enabled)
-                fetch(id, Fetch{{}, prior + 1}, now);
+                fetch_soon(id, Fetch{{}, prior + 1});
             return;
         }
         case Outcome::Failed:
@@ -118,6 +118,11 @@ void IngestWorker::complete(const ImageId& id, UnixMs now) {
             if (auto err = staging_.release(*claim, id); !err.empty()) spdlog::error("{}", err);
             return;
     }
+}
+
+void IngestWorker::fetch_soon(const ImageId& id, const Fetch& f) {
+    std::lock_guard lock(soon_mutex_);
+    soon_.emplace_back(id, f);
 }
 
 void IngestWorker::fetch(const ImageId& id, const Fetch& f, UnixMs now) {
@@ -156,6 +161,13 @@ void IngestWorker::act(const StagingArea::Scanned& s, UnixMs now) {
 }
 
 void IngestWorker::scan(UnixMs now) {
+    std::vector<std::pair<ImageId, Fetch>> soon;
+    {
+        std::lock_guard lock(soon_mutex_);
+        soon.swap(soon_);
+    }
+    for (const auto& [id, f] : soon)
+        fetch(id, f, now);
     const StagingArea::Scan found = staging_.scan();
     for (const auto& c : found.claims) {
         if (now - c.at < settings_.claim_timeout.count()) continue;

@@ -14,6 +14,8 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "assembler.hpp"
 #include "core/ingest_metrics.hpp"
@@ -46,6 +48,10 @@ class IngestWorker {
     void complete(const ImageId& id, UnixMs now);
     void act(const StagingArea::Scanned& s, UnixMs now);
     void fetch(const ImageId& id, const Fetch& f, UnixMs now);
+    /// From the message callback: the next scan sends it. Paho C 1.3.12 under TSan
+    /// reports a publish from inside its callback (a mutex unlocked by another thread
+    /// than the one that locked it, inside libpaho-mqtt3as); the daemon never does it either.
+    void fetch_soon(const ImageId& id, const Fetch& f);
     void give_up(const ImageId& id, const std::string& why);
     void reject(const std::string& why, TimePoint now);
 
@@ -56,6 +62,8 @@ class IngestWorker {
     std::mutex busy_;  ///< held by on_message; wait_idle takes it for good
     bool stopped_ = false;
     RateLimiter reject_log_{std::chrono::seconds(10)};  ///< on_message's thread only
+    std::mutex soon_mutex_;
+    std::vector<std::pair<ImageId, Fetch>> soon_;  ///< fetch_soon's, for the next scan
 };
 
 }  // namespace fg::ingest
