@@ -5,6 +5,7 @@
 
 #include "core/config_keys.hpp"
 #include "core/config_values.hpp"
+#include "core/fetch_request.hpp"
 
 namespace fg::ingest {
 namespace {
@@ -118,8 +119,9 @@ ScanAction decide(const StagedFile& f, const FetchPolicy& policy, UnixMs now) {
         return GiveUp{std::to_string(f.fetches) + " fetch attempts brought no complete file"};
     Fetch fetch;
     if (f.count) fetch.chunks = missing_chunks(*f.count, f.present);
-    // Nothing staged yet: ask for the whole file, not its chunk 0..n list.
-    if (f.present.empty()) fetch.chunks.clear();
+    // Nothing staged yet, or more missing than one Command may list (the tower refuses
+    // more than kMaxFetchChunks): ask for the whole file.
+    if (f.present.empty() || fetch.chunks.size() > kMaxFetchChunks) fetch.chunks.clear();
     fetch.attempt = f.fetches + 1;
     return fetch;
 }

@@ -44,6 +44,13 @@ TEST(IngestPlan, ChunksWithoutACamEventAreFetchedTooSinceTheLayoutSaysTheFileExi
     EXPECT_EQ(std::get<Fetch>(a).chunks, (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
+TEST(IngestPlan, MoreMissingChunksThanACommandMayListFetchTheWholeFile) {
+    StagedFile f{2000, {0}, 0, 0, 0, std::nullopt};
+    const auto a = decide(f, kPolicy, 31'000);
+    ASSERT_TRUE(std::holds_alternative<Fetch>(a));
+    EXPECT_TRUE(std::get<Fetch>(a).chunks.empty());
+}
+
 TEST(IngestPlan, AtMostOneFetchPerFetchAfterAndGivenUpAfterTheLastAttemptsWait) {
     StagedFile f{2, {0}, 0, 0, 1, 40'000};
     EXPECT_TRUE(std::holds_alternative<Wait>(decide(f, kPolicy, 69'999)));
