@@ -184,7 +184,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 # library; the e2e tests run the program.
 target_link_libraries(ingest_config_test PRIVATE fg_ingest)
 target_link_libraries(ingest_staging_test PRIVATE fg_ingest)
-foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test)
+foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test ingest_tower_e2e_test)
     add_dependencies(${t} firegimbal-ingest)
 endforeach()
 # ingest_bench's smoke pass (8 small files through one and two workers), like bench/'s.
