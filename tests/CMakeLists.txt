@@ -180,11 +180,13 @@ configure_file(test_properties.cmake.in test_properties.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/test_properties.cmake)
 
-# firegimbal-ingest (tools/ingest, docs/ingest.md): its config and staging tests link the program's
-# library; the e2e tests run the program.
-target_link_libraries(ingest_config_test PRIVATE fg_ingest)
-target_link_libraries(ingest_staging_test PRIVATE fg_ingest)
+# firegimbal-ingest (tools/ingest, docs/ingest.md): its tests link the program's library
+# (its pure logic and names on disk); the e2e tests also run the program.
+foreach(t ingest_plan_test ingest_config_test ingest_staging_test)
+    target_link_libraries(${t} PRIVATE fg_ingest)
+endforeach()
 foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test ingest_tower_e2e_test)
+    target_link_libraries(${t} PRIVATE fg_ingest)
     add_dependencies(${t} firegimbal-ingest)
 endforeach()
 # ingest_bench's smoke pass (8 small files through one and two workers), like bench/'s.

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <random>
 
-#include "core/ingest_layout.hpp"
+#include "ingest_layout.hpp"
 #include "tests/support/ingest_tower.hpp"
 #include "tests/support/mosquitto.hpp"
 

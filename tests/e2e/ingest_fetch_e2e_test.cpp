@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ingest_layout.hpp"
 #include "core/sha256.hpp"
+#include "ingest_layout.hpp"
 #include "tests/support/ingest_tower.hpp"
 #include "tests/support/mosquitto.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/ingest_layout.hpp"
+#include "ingest_layout.hpp"
 #include "tests/support/ingest_tower.hpp"
 #include "tests/support/tower_under_test.hpp"
 

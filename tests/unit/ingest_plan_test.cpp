@@ -1,12 +1,12 @@
-// core/ingest_plan and core/ingest_layout: firegimbal-ingest's decisions and names.
-#include "core/ingest_plan.hpp"
+// ingest_plan and ingest_layout: firegimbal-ingest's decisions and names.
+#include "ingest_plan.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "core/ingest_layout.hpp"
-#include "core/ingest_metrics.hpp"
+#include "ingest_layout.hpp"
+#include "ingest_metrics.hpp"
 
 namespace fg::ingest {
 namespace {

@@ -1,7 +1,9 @@
 # firegimbal-ingest: the station's side of full delivery (docs/ingest.md). fg_ingest is
 # everything but main(), so the unit tests link what the program runs.
-add_library(fg_ingest STATIC ingest_config.cpp staging_area.cpp assembler.cpp ingest_worker.cpp
-            ingest_client.cpp)
+# The pure parts (ingest_layout, ingest_plan, ingest_metrics: no I/O, time passed in) are
+# here rather than in src/core, which holds the tower's logic.
+add_library(fg_ingest STATIC ingest_layout.cpp ingest_plan.cpp ingest_metrics.cpp
+            ingest_config.cpp staging_area.cpp assembler.cpp ingest_worker.cpp ingest_client.cpp)
 target_include_directories(fg_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_ingest PUBLIC fg_io fg_core PahoMqttCpp::paho-mqttpp3 spdlog::spdlog
                       Boost::program_options PRIVATE PkgConfig::INIH)
@@ -13,7 +15,7 @@ target_link_libraries(firegimbal-ingest PRIVATE fg_ingest)
 # (docs/ingest.md "Throughput"); `make bench` runs it like every bin/*_bench program.
 if(FG_BUILD_BENCHMARKS)
     add_executable(ingest_bench ingest_bench.cpp)
-    target_link_libraries(ingest_bench PRIVATE fg_core fg_test_support benchmark::benchmark)
+    target_link_libraries(ingest_bench PRIVATE fg_ingest fg_test_support benchmark::benchmark)
     add_dependencies(ingest_bench firegimbal-ingest)
     # Its smoke pass is in tests/CMakeLists.txt (this folder comes before enable_testing).
 endif()

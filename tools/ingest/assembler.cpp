@@ -3,7 +3,7 @@
 #include <span>
 
 #include "core/chunk_assembly.hpp"
-#include "core/ingest_layout.hpp"
+#include "ingest_layout.hpp"
 #include "io/atomic_writer.hpp"
 #include "staging_area.hpp"
 

@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <map>
 
-#include "core/ingest_layout.hpp"
+#include "ingest_layout.hpp"
 #include "tests/support/ingest_tower.hpp"
 #include "tests/support/mosquitto.hpp"
 

@@ -2,7 +2,7 @@
 // firegimbal-ingest's MQTT 5 connection (Paho C++ async): a persistent session under a
 // stable client id (clean start off, session expiry [mqtt] session_expiry_s), so the
 // broker queues a worker's messages while it restarts; the subscriptions of
-// core/ingest_plan (shared with --group) renewed on every connect; reconnects on its own.
+// ingest_plan (shared with --group) renewed on every connect; reconnects on its own.
 //
 // Acknowledgement (docs/ingest.md "When a message is acknowledged"): Paho C 1.3.12 sends
 // a QoS 1 PUBACK when the message callback returns (measured: no manual acks in Paho

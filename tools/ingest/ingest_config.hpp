@@ -16,8 +16,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/ingest_plan.hpp"
 #include "core/time.hpp"
+#include "ingest_plan.hpp"
 
 namespace fg::ingest {
 

@@ -2,7 +2,7 @@
 // One ingest worker's behaviour: what it does with each message (stage a chunk, note a
 // CamEvent, read a fetch's answer) and on each periodic scan of the staging area (claim
 // complete files, recover stale claims, ask towers for missing chunks, give up).
-// Decisions are core/ingest_plan's; the disk is StagingArea's; fetches go out through
+// Decisions are ingest_plan's; the disk is StagingArea's; fetches go out through
 // a FetchSender (the MQTT client, or a test's fake).
 //
 // Threads: on_message runs on Paho's callback thread and does all its disk work before
@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "assembler.hpp"
-#include "core/ingest_metrics.hpp"
-#include "core/ingest_plan.hpp"
 #include "core/rate_limiter.hpp"
 #include "ingest_config.hpp"
+#include "ingest_metrics.hpp"
+#include "ingest_plan.hpp"
 #include "staging_area.hpp"
 
 namespace fg::ingest {

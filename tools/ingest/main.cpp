@@ -17,9 +17,9 @@
 #include <mutex>
 #include <thread>
 
-#include "core/ingest_metrics.hpp"
 #include "ingest_client.hpp"
 #include "ingest_config.hpp"
+#include "ingest_metrics.hpp"
 #include "ingest_worker.hpp"
 #include "io/instance_lock.hpp"
 #include "io/metrics_textfile.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The staging area on disk (core/ingest_layout.hpp names it; docs/ingest.md "The staging
+// The staging area on disk (ingest_layout.hpp names it; docs/ingest.md "The staging
 // area"): every worker of a group shares it through the archive folder, so each step is
 // one atomic filesystem operation that at most one worker can win:
 //   - a chunk, the layout and each marker are written to a temp file, fsynced and
@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "core/image_chunk.hpp"
-#include "core/ingest_layout.hpp"
-#include "core/ingest_plan.hpp"
+#include "ingest_layout.hpp"
+#include "ingest_plan.hpp"
 
 namespace fg::ingest {
 

@@ -1,4 +1,4 @@
-#include "core/ingest_plan.hpp"
+#include "ingest_plan.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>

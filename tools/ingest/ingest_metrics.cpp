@@ -1,4 +1,4 @@
-#include "core/ingest_metrics.hpp"
+#include "ingest_metrics.hpp"
 
 namespace fg::ingest {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/ingest_layout.hpp"
+#include "ingest_layout.hpp"
 
 #include <charconv>
 #include <nlohmann/json.hpp>
