@@ -8,16 +8,16 @@ namespace fg {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
 // Strings come from config and error text; replace invalid UTF-8 instead of
 // throwing, so building a message can never fail at run time.
-std::string dump(const Json& j) {
-    return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+std::string dump(const OrderedJson& j) {
+    return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
 }
 
-Json telemetry_json(const MotorTelemetry& t) {
-    Json j;
+OrderedJson telemetry_json(const MotorTelemetry& t) {
+    OrderedJson j;
     j["Xenc"] = t.Xenc;
     j["Xerr"] = t.Xerr;
     j["sgt_val"] = t.sgt_val;
@@ -32,8 +32,8 @@ Json telemetry_json(const MotorTelemetry& t) {
     return j;
 }
 
-Json counters_json(const Counters& c) {
-    Json j;
+OrderedJson counters_json(const Counters& c) {
+    OrderedJson j;
     j["telemetry_lines"] = c.telemetry_lines;
     j["telemetry_rejected"] = c.telemetry_rejected;
     j["frames_saved"] = c.frames_saved;
@@ -65,26 +65,26 @@ Json counters_json(const Counters& c) {
 }
 
 template <typename T>
-Json or_null(const std::optional<T>& v) {
-    return v ? Json(*v) : Json(nullptr);
+OrderedJson or_null(const std::optional<T>& v) {
+    return v ? OrderedJson(*v) : OrderedJson(nullptr);
 }
 
-Json broker_json(const BrokerState& b) {
-    Json j;
+OrderedJson broker_json(const BrokerState& b) {
+    OrderedJson j;
     j["connected"] = b.connected;
     j["uri"] = b.uri;
     j["disconnected_since"] = or_null(b.disconnected_since);
-    j["last_error"] = b.last_error.empty() ? Json(nullptr) : Json(b.last_error);
+    j["last_error"] = b.last_error.empty() ? OrderedJson(nullptr) : OrderedJson(b.last_error);
     j["last_error_at"] = or_null(b.last_error_at);
     j["failed_connects"] = b.failed_connects;
     j["reconnects"] = b.reconnects;
     return j;
 }
 
-Json camera_counters_json(const std::map<std::string, CameraCounters>& m) {
-    Json all = Json::object();
+OrderedJson camera_counters_json(const std::map<std::string, CameraCounters>& m) {
+    OrderedJson all = OrderedJson::object();
     for (const auto& [name, c] : m) {
-        Json j;
+        OrderedJson j;
         j["frames_delivered"] = c.frames_delivered;
         j["settle_frames"] = c.settle_frames;
         j["triggers_dropped"] = c.triggers_dropped;
@@ -94,15 +94,18 @@ Json camera_counters_json(const std::map<std::string, CameraCounters>& m) {
         j["frames_failed"] = c.frames_failed;
         j["reopens"] = c.reopens;
         j["open_failures"] = c.open_failures;
-        j["state_reason"] = c.state_reason.empty() ? Json(nullptr) : Json(c.state_reason);
+        j["state_reason"] =
+            c.state_reason.empty() ? OrderedJson(nullptr) : OrderedJson(c.state_reason);
         all[name] = std::move(j);
     }
     return all;
 }
 
 // Issue 5: sweep plan, homing and motor health.
-void add_motion(const MotionStatus& m, Json& j) {
-    auto text = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
+void add_motion(const MotionStatus& m, OrderedJson& j) {
+    auto text = [](const std::string& s) {
+        return s.empty() ? OrderedJson(nullptr) : OrderedJson(s);
+    };
     j["sweep"] = {{"plan", m.plan},
                   {"stop_index", m.stop_index},
                   {"stops", m.stops},
@@ -125,8 +128,8 @@ void add_motion(const MotionStatus& m, Json& j) {
 
 // An empty std::map must still serialise as {} (nlohmann's default null would not).
 template <typename Map>
-Json map_json(const Map& m) {
-    Json j = Json::object();
+OrderedJson map_json(const Map& m) {
+    OrderedJson j = OrderedJson::object();
     for (const auto& [name, value] : m)
         j[name] = value;
     return j;
@@ -135,7 +138,7 @@ Json map_json(const Map& m) {
 }  // namespace
 
 std::string to_json(const CamEvent& e) {
-    Json j;
+    OrderedJson j;
     j["tower"] = e.tower;
     j["camera"] = e.camera;
     j["heading"] = e.heading;
@@ -154,19 +157,19 @@ std::string to_json(const CamEvent& e) {
 }
 
 std::string to_json(const StatusReport& s) {
-    Json j;
+    OrderedJson j;
     j["tower"] = s.tower;
     j["version"] = s.version;
     j["mode"] = s.mode;
-    j["target_heading"] = s.target_heading ? Json(*s.target_heading) : Json(nullptr);
-    j["telemetry"] = s.telemetry ? telemetry_json(*s.telemetry) : Json(nullptr);
+    j["target_heading"] = s.target_heading ? OrderedJson(*s.target_heading) : OrderedJson(nullptr);
+    j["telemetry"] = s.telemetry ? telemetry_json(*s.telemetry) : OrderedJson(nullptr);
     j["serial_open"] = s.serial_open;
     j["cameras_online"] = map_json(s.cameras_online);
     j["queue_depths"] = map_json(s.queue_depths);
     j["encoder_backlog"] = s.encoder_backlog;
     j["outbox_depth"] = s.outbox_depth;
     j["counters"] = counters_json(s.counters);
-    j["last_error"] = s.last_error.empty() ? Json(nullptr) : Json(s.last_error);
+    j["last_error"] = s.last_error.empty() ? OrderedJson(nullptr) : OrderedJson(s.last_error);
     j["uptime_s"] = s.uptime_s;
     j["broker"] = broker_json(s.broker);
     j["outbox_bytes"] = s.outbox_bytes;

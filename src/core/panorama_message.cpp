@@ -9,9 +9,10 @@ namespace fg {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
-bool read_panorama_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
+bool read_panorama_number(const OrderedJson& j, const char* name, std::uint64_t& out,
+                          std::string& error) {
     const auto it = j.find(name);
     if (it == j.end() || !it->is_number_unsigned()) {
         error = std::string("panorama header: \"") + name + "\" must be an integer >= 0";
@@ -21,7 +22,7 @@ bool read_panorama_number(const Json& j, const char* name, std::uint64_t& out, s
     return true;
 }
 
-bool read_stops(const Json& j, std::vector<double>& out, std::string& error) {
+bool read_stops(const OrderedJson& j, std::vector<double>& out, std::string& error) {
     const auto it = j.find("stops");
     if (it != j.end() && it->is_array()) {
         for (const auto& s : *it) {
@@ -37,7 +38,7 @@ bool read_stops(const Json& j, std::vector<double>& out, std::string& error) {
 }  // namespace
 
 std::string panorama_payload(PanoramaHeader header, std::string_view jxl) {
-    Json j;
+    OrderedJson j;
     j["camera"] = header.camera;
     j["timestamp"] = header.timestamp;
     j["width"] = header.width;
@@ -45,7 +46,7 @@ std::string panorama_payload(PanoramaHeader header, std::string_view jxl) {
     j["bytes"] = jxl.size();
     j["stops"] = header.stops;
     j["lap"] = header.lap;
-    std::string out = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    std::string out = j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     out += '\n';
     out.append(jxl);
     return out;
@@ -57,7 +58,7 @@ std::optional<ParsedPanorama> parse_panorama_payload(std::string_view payload, s
         error = "panorama: no header line (expected one line of JSON, '\\n', then JPEG XL)";
         return std::nullopt;
     }
-    const Json j = Json::parse(payload.substr(0, newline), nullptr, false);
+    const OrderedJson j = OrderedJson::parse(payload.substr(0, newline), nullptr, false);
     if (!j.is_object()) {
         error = "panorama header: not a JSON object";
         return std::nullopt;

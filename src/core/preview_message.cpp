@@ -8,10 +8,10 @@ namespace fg {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
 // Fields that must be unsigned integers, with where each goes.
-bool read_number(const Json& j, const char* name, std::uint64_t& out, std::string& error) {
+bool read_number(const OrderedJson& j, const char* name, std::uint64_t& out, std::string& error) {
     const auto it = j.find(name);
     if (it == j.end() || !it->is_number_unsigned()) {
         error = std::string("preview header: \"") + name + "\" must be an integer >= 0";
@@ -21,7 +21,7 @@ bool read_number(const Json& j, const char* name, std::uint64_t& out, std::strin
     return true;
 }
 
-bool read_text(const Json& j, const char* name, std::string& out, std::string& error) {
+bool read_text(const OrderedJson& j, const char* name, std::string& out, std::string& error) {
     const auto it = j.find(name);
     if (it == j.end() || !it->is_string()) {
         error = std::string("preview header: \"") + name + "\" must be a string";
@@ -34,14 +34,14 @@ bool read_text(const Json& j, const char* name, std::string& out, std::string& e
 }  // namespace
 
 std::string preview_payload(PreviewHeader header, std::string_view jxl) {
-    Json j;
+    OrderedJson j;
     j["id"] = header.id;
     j["camera"] = header.camera;
     j["timestamp"] = header.timestamp;
     j["width"] = header.width;
     j["height"] = header.height;
     j["bytes"] = jxl.size();
-    std::string out = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    std::string out = j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     out += '\n';
     out.append(jxl);
     return out;
@@ -53,7 +53,7 @@ std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std
         error = "preview: no header line (expected one line of JSON, '\\n', then JPEG XL)";
         return std::nullopt;
     }
-    const Json j = Json::parse(payload.substr(0, newline), nullptr, false);
+    const OrderedJson j = OrderedJson::parse(payload.substr(0, newline), nullptr, false);
     if (!j.is_object()) {
         error = "preview header: not a JSON object";
         return std::nullopt;
