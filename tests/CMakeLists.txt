@@ -185,7 +185,8 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 foreach(t ingest_plan_test ingest_config_test ingest_staging_test)
     target_link_libraries(${t} PRIVATE fg_ingest)
 endforeach()
-foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test ingest_tower_e2e_test)
+foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test ingest_tower_e2e_test
+        station_e2e_test)
     target_link_libraries(${t} PRIVATE fg_ingest)
     add_dependencies(${t} firegimbal-ingest)
 endforeach()
