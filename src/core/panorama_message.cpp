@@ -4,6 +4,7 @@
 
 #include "core/config_keys.hpp"    // kMaxCameraName
 #include "core/config_values.hpp"  // is_name
+#include "core/header_line.hpp"
 
 namespace fg {
 
@@ -13,13 +14,7 @@ using OrderedJson = nlohmann::ordered_json;
 
 bool read_panorama_number(const OrderedJson& j, const char* name, std::uint64_t& out,
                           std::string& error) {
-    const auto it = j.find(name);
-    if (it == j.end() || !it->is_number_unsigned()) {
-        error = std::string("panorama header: \"") + name + "\" must be an integer >= 0";
-        return false;
-    }
-    out = it->get<std::uint64_t>();
-    return true;
+    return read_header_number(j, "panorama", name, out, error);
 }
 
 bool read_stops(const OrderedJson& j, std::vector<double>& out, std::string& error) {
@@ -46,23 +41,13 @@ std::string panorama_payload(PanoramaHeader header, std::string_view jxl) {
     j["bytes"] = jxl.size();
     j["stops"] = header.stops;
     j["lap"] = header.lap;
-    std::string out = j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
-    out += '\n';
-    out.append(jxl);
-    return out;
+    return join_header_line(j, jxl);
 }
 
 std::optional<ParsedPanorama> parse_panorama_payload(std::string_view payload, std::string& error) {
-    const auto newline = payload.find('\n');
-    if (newline == std::string_view::npos) {
-        error = "panorama: no header line (expected one line of JSON, '\\n', then JPEG XL)";
-        return std::nullopt;
-    }
-    const OrderedJson j = OrderedJson::parse(payload.substr(0, newline), nullptr, false);
-    if (!j.is_object()) {
-        error = "panorama header: not a JSON object";
-        return std::nullopt;
-    }
+    auto split = split_header_line(payload, "panorama", error);
+    if (!split) return std::nullopt;
+    const OrderedJson& j = split->header;
     ParsedPanorama p;
     const auto cam = j.find("camera");
     if (cam == j.end() || !cam->is_string() ||
@@ -82,7 +67,7 @@ std::optional<ParsedPanorama> parse_panorama_payload(std::string_view payload, s
     p.header.timestamp = static_cast<UnixMs>(ts);
     p.header.width = static_cast<std::uint32_t>(w);
     p.header.height = static_cast<std::uint32_t>(h);
-    p.jxl = payload.substr(newline + 1);
+    p.jxl = split->body;
     if (p.jxl.size() != p.header.bytes) {
         error = "panorama: header says " + std::to_string(p.header.bytes) + " bytes, " +
                 std::to_string(p.jxl.size()) + " follow";

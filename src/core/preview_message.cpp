@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/header_line.hpp"
 #include "core/image_chunk.hpp"  // parse_image_id: the same id rule as Image chunks
 
 namespace fg {
@@ -12,13 +13,7 @@ using OrderedJson = nlohmann::ordered_json;
 
 // Fields that must be unsigned integers, with where each goes.
 bool read_number(const OrderedJson& j, const char* name, std::uint64_t& out, std::string& error) {
-    const auto it = j.find(name);
-    if (it == j.end() || !it->is_number_unsigned()) {
-        error = std::string("preview header: \"") + name + "\" must be an integer >= 0";
-        return false;
-    }
-    out = it->get<std::uint64_t>();
-    return true;
+    return read_header_number(j, "preview", name, out, error);
 }
 
 bool read_text(const OrderedJson& j, const char* name, std::string& out, std::string& error) {
@@ -41,23 +36,13 @@ std::string preview_payload(PreviewHeader header, std::string_view jxl) {
     j["width"] = header.width;
     j["height"] = header.height;
     j["bytes"] = jxl.size();
-    std::string out = j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
-    out += '\n';
-    out.append(jxl);
-    return out;
+    return join_header_line(j, jxl);
 }
 
 std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std::string& error) {
-    const auto newline = payload.find('\n');
-    if (newline == std::string_view::npos) {
-        error = "preview: no header line (expected one line of JSON, '\\n', then JPEG XL)";
-        return std::nullopt;
-    }
-    const OrderedJson j = OrderedJson::parse(payload.substr(0, newline), nullptr, false);
-    if (!j.is_object()) {
-        error = "preview header: not a JSON object";
-        return std::nullopt;
-    }
+    auto split = split_header_line(payload, "preview", error);
+    if (!split) return std::nullopt;
+    const OrderedJson& j = split->header;
     ParsedPreview p;
     std::uint64_t ts = 0, w = 0, h = 0;
     if (!read_text(j, "id", p.header.id, error) ||
@@ -73,7 +58,7 @@ std::optional<ParsedPreview> parse_preview_payload(std::string_view payload, std
     p.header.timestamp = static_cast<UnixMs>(ts);
     p.header.width = static_cast<std::uint32_t>(w);
     p.header.height = static_cast<std::uint32_t>(h);
-    p.jxl = payload.substr(newline + 1);
+    p.jxl = split->body;
     if (p.jxl.size() != p.header.bytes) {
         error = "preview: header says " + std::to_string(p.header.bytes) + " bytes, " +
                 std::to_string(p.jxl.size()) + " follow";
