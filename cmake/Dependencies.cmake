@@ -28,8 +28,6 @@ if(NOT FG_FUZZ_ONLY)
         find_library(FG_OPENCV_${module} opencv_${module} REQUIRED)
         target_link_libraries(fg_opencv INTERFACE ${FG_OPENCV_${module}})
     endforeach()
-    # imgcodecs: the panorama e2e test reads the PNG of `firegimbalctl panorama` with it.
-    find_library(FG_OPENCV_imgcodecs opencv_imgcodecs REQUIRED)
     pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
     find_package(GTest REQUIRED)
     find_package(benchmark REQUIRED)

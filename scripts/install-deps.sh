@@ -15,7 +15,7 @@ libgtest-dev libgmock-dev libbenchmark-dev libjpeg62-turbo-dev libpng-dev
 systemd lintian dpkg-dev groff-base
 mosquitto mosquitto-clients
 iproute2 procps util-linux mount e2fsprogs openssl
-libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils
+libopencv-core-dev libopencv-imgproc-dev libopencv-highgui-dev libx11-dev xvfb x11-apps x11-utils
 faketime prometheus
 "
 

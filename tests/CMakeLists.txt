@@ -107,10 +107,10 @@ fg_add_tests(unit "fg_app")
 fg_add_tests(integration "fg_app;fg_io;fg_sim")
 fg_add_tests(e2e "fg_core")
 # The panorama's tile is checked against its source frame shrunk the same way (OpenCV's
-# INTER_AREA), and firegimbalctl's PNG read back (imgcodecs).
+# INTER_AREA), and firegimbalctl's PNG read back (libpng, as ctl writes it).
+find_package(PNG REQUIRED)
 target_include_directories(panorama_e2e_test SYSTEM PRIVATE ${FG_OPENCV_INCLUDE_DIR})
-target_link_libraries(panorama_e2e_test PRIVATE ${FG_OPENCV_imgcodecs} ${FG_OPENCV_imgproc}
-                      ${FG_OPENCV_core})
+target_link_libraries(panorama_e2e_test PRIVATE ${FG_OPENCV_imgproc} ${FG_OPENCV_core} PNG::PNG)
 
 # fg-soak (tools/soak): its pure logic's unit tests, and a 20 s soak with three faults so the
 # driver cannot rot (`make soak` runs the long one; docs/reliability.md, Soak).

@@ -6,10 +6,10 @@
 // `firegimbalctl panorama` writes it as PNG, and says so clearly when none is retained.
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <cmath>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/panorama_message.hpp"
@@ -160,11 +160,15 @@ TEST_F(PanoramaE2E, AfterOneLapOfTwelveStopsEachCameraHasAStripWithEachTileAtIts
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("wrote " + png.string() + ": camera RGB"), std::string::npos)
         << r.output;
-    const cv::Mat read = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
-    ASSERT_FALSE(read.empty());
-    EXPECT_EQ(read.cols, kStops * kTileWidth);
-    EXPECT_EQ(read.rows, kTileHeight);
-    EXPECT_EQ(read.channels(), 3);
+    // Read back with libpng itself (OpenCV's imgcodecs would load GDAL, whose own mutexes
+    // ThreadSanitizer reports).
+    png_image read{};
+    read.version = PNG_IMAGE_VERSION;
+    ASSERT_NE(png_image_begin_read_from_file(&read, png.string().c_str()), 0) << read.message;
+    EXPECT_EQ(read.width, static_cast<png_uint_32>(kStops * kTileWidth));
+    EXPECT_EQ(read.height, static_cast<png_uint_32>(kTileHeight));
+    EXPECT_EQ(PNG_IMAGE_SAMPLE_CHANNELS(read.format), 3u) << "not an RGB PNG";
+    png_image_free(&read);
     tower_.stop();
 }
 
