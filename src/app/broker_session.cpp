@@ -225,7 +225,7 @@ void BrokerSession::on_delivered(std::uint64_t id) {
         ++previews_sent_;
         return;
     }
-    if (images_->on_delivered(id)) return;
+    if (images_->on_delivered(id)) return pump();
     const auto it = seq_by_publish_id_.find(id);
     if (it == seq_by_publish_id_.end()) return;  // a Status publish, or stale
     if (outbox_.acknowledge(it->second)) {

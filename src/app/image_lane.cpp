@@ -97,7 +97,6 @@ void ImageLane::queue(const std::vector<ChunkRecord>& records) {
     }
     journal_result(store_->append_all(messages));  // durable before any goes out
     forget_evicted();
-    pump();
 }
 
 void ImageLane::pump() {
@@ -155,7 +154,6 @@ bool ImageLane::on_delivered(std::uint64_t publish_id) {
     const std::uint64_t seq = it->second;
     seq_by_publish_id_.erase(it);
     settle(seq, true);
-    pump();
     return true;
 }
 

@@ -76,7 +76,9 @@ class ImageLane {
     std::string fetch(const op::Fetch& request);
     /// Publishes the next chunk if connected, none is in flight and the rate allows.
     void pump();
-    /// Link outcomes: true when `publish_id` was one of the lane's chunks.
+    /// Link outcomes: true when `publish_id` was one of the lane's chunks. The caller pumps
+    /// afterwards (queue_saved and fetch do not pump either): it decides whether CamEvents
+    /// wait, so the lane never goes ahead of them.
     bool on_delivered(std::uint64_t publish_id);
     bool on_failed(std::uint64_t publish_id, const std::string& reason);
     void on_disconnected();
