@@ -48,6 +48,11 @@ set(FG_TSAN_EXCLUDED_PROGRAMS aravis_camera_test aravis_e2e_test capture_hold_e2
     camera_faults_e2e_test clock_e2e_test
     display_test soak_serial_removed_e2e_test soak_camera_killed_e2e_test
     soak_start_faults_e2e_test image_rate_cap_e2e_test)
+# Not built in the ASan tree: image_rate_cap_e2e_test, the throughput measurement above
+# (65 s, a minute's window). Its code paths (the lane, the pacer, the chunk reads) run
+# under ASan in image_delivery_e2e_test and the BrokerSessionImages unit tests; the minute
+# itself finds no memory error they do not, and CI has a 45-minute budget.
+set(FG_ASAN_EXCLUDED_PROGRAMS image_rate_cap_e2e_test)
 # Tests that measure wall-clock behaviour of several processes (frames on a display,
 # a terminal session, a broker restart, four cameras): they run alone (RUN_SERIAL),
 # after the parallel ones, so the load of a neighbour cannot make them miss a deadline.
@@ -83,6 +88,9 @@ function(fg_add_tests layer libs)
     file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
     foreach(file ${files})
         get_filename_component(name ${file} NAME_WE)
+        if(FG_SANITIZE AND name IN_LIST FG_ASAN_EXCLUDED_PROGRAMS)
+            continue()
+        endif()
         add_executable(${name} ${file})
         target_link_libraries(${name} PRIVATE ${libs} fg_test_support GTest::gtest_main GTest::gmock)
         # Integration and e2e tests start the real programs: build them first.
