@@ -78,7 +78,7 @@ Client::~Client() {
 
 void Client::subscribe(const std::string& topic) {
     try {
-        if (!client_->subscribe(topic, 1)->wait_for(timeout_)) {
+        if (!client_->subscribe(topic, 1)->wait_for(broker_wait())) {
             throw CtlError(kExTimeout, "broker did not confirm the subscription to " + topic);
         }
     } catch (const mqtt::exception& e) {
@@ -95,7 +95,7 @@ void Client::publish(const std::string& topic, const std::string& payload,
     }
     try {
         auto msg = mqtt::message::create(topic, payload.data(), payload.size(), 1, false, props);
-        if (!client_->publish(msg)->wait_for(timeout_)) {
+        if (!client_->publish(msg)->wait_for(broker_wait())) {
             throw CtlError(kExTimeout, "broker did not acknowledge the message to " + topic);
         }
     } catch (const mqtt::exception& e) {

@@ -7,6 +7,7 @@
 // thread waits on the condition variable, so nothing polls. interrupt() may be
 // called from any thread (the signal thread).
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -57,6 +58,11 @@ class Client {
     std::string uris_;  // for messages
     int mqtt_version_;
     std::chrono::milliseconds timeout_;
+    /// A broker's own acknowledgement (SUBACK, PUBACK) may take longer than a short
+    /// --timeout on a loaded link, which is meant for the tower's answer.
+    std::chrono::milliseconds broker_wait() const {
+        return std::max<std::chrono::milliseconds>(timeout_, std::chrono::seconds(10));
+    }
     std::unique_ptr<mqtt::async_client> client_;
     std::mutex mutex_;
     std::condition_variable arrived_;
