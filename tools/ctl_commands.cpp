@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/command_message.hpp"
+#include "core/file_listing.hpp"
 #include "core/messages.hpp"
 #include "io/wall_clock.hpp"
 
@@ -20,6 +21,14 @@ namespace {
 OperatorCommand to_command(const Options& o) {
     const CommandSpec* spec = find_command(o.command);
     if (!spec || !spec->over_mqtt) throw CtlError(kExUsage, "unknown command '" + o.command + "'");
+    if (spec->arg == CommandArg::Span) {
+        std::string words;
+        for (const std::string& a : o.args)
+            words += a + " ";
+        auto files = parse_files_words(words);
+        if (auto* bad = std::get_if<std::string>(&files)) throw CtlError(kExUsage, *bad);
+        return std::get<op::Files>(files);
+    }
     return spec->make(spec->takes_heading() ? parse_heading_arg(o.args.at(0)) : 0.0, {});
 }
 
@@ -73,7 +82,11 @@ int run_command(const Options& o, Client& client) {
     }
     if (!ack->ok)
         throw CtlError(kExRefused, o.command + " refused by tower " + o.tower + ": " + ack->error);
-    std::cout << o.command << ": ok" << std::endl;
+    if (ack->listing) {
+        std::cout << listing_text(*ack->listing) << std::flush;
+    } else {
+        std::cout << o.command << ": ok" << std::endl;
+    }
     return kExOk;
 }
 

@@ -144,6 +144,12 @@ void check(const Options& o) {
                            "fetch takes one FILE, e.g. fetch RGB/1765572000123.jxl (asking for "
                            "single chunks is for a station's ingest)");
         }
+    } else if (spec && spec->arg == CommandArg::Span) {
+        if (o.args.size() > 2u) {
+            throw CtlError(kExUsage,
+                           "files takes at most SINCE and UNTIL (Unix ms), e.g. files "
+                           "1765572000000 1765575600000");
+        }
     } else if (o.args.size() != (heading ? 1u : 0u)) {
         throw CtlError(kExUsage, heading ? o.command + " takes one heading in degrees, e.g. " +
                                                o.command + " 123.4"

@@ -43,7 +43,7 @@ struct Options {
     Connection connection;
     std::string tower = "T01";
     std::string command;            ///< an MQTT row of the command table, status, events
-    std::vector<std::string> args;  ///< point's heading
+    std::vector<std::string> args;  ///< point's heading, fetch's FILE, files' SINCE UNTIL
     double timeout_s = 10.0;        ///< for an ack or the first Status
     bool json = false;              ///< status/events: the raw JSON, one line each
     bool watch = false;             ///< status: keep printing every update

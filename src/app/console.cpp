@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "core/console_grammar.hpp"
+#include "core/file_listing.hpp"
 
 namespace fg {
 
@@ -174,6 +175,7 @@ void Console::handle_line(const std::string& line) {
                 const CommandResult r = hooks_.execute(c);
                 say(r.ok ? std::string("ok: ") + command_name(c) + "\n"
                          : std::string("error: ") + command_name(c) + ": " + r.error + "\n");
+                if (r.listing) say(listing_text(*r.listing));
             } else if constexpr (std::is_same_v<T, console::Status>) {
                 say(console_status_text(hooks_.status()));
             } else if constexpr (std::is_same_v<T, console::Help>) {

@@ -122,6 +122,7 @@ class Daemon {
     CommandResult run_command(const op::Init& c);
     CommandResult run_command(const op::Raw& c);
     CommandResult run_command(const op::Fetch& c);
+    CommandResult run_command(const op::Files& c);
     void hash_saved_file(SavedFrame& s) const;
     void send_image(const SavedFrame& s);
     void set_undelivered(const std::string& file, bool undelivered);

@@ -102,6 +102,13 @@ CommandResult Daemon::run_command(const op::Fetch& c) {
     return broker_->fetch(c);
 }
 
+// From the retention index: a short lock, no folder read on the control thread.
+CommandResult Daemon::run_command(const op::Files& c) {
+    CommandResult r;
+    r.listing = retention_->list(c);
+    return r;
+}
+
 // No capture while the endstops are being found: the capture driver holds the
 // cycle (mode and sweep plan kept) and releases it when homing ends.
 std::optional<std::string> Daemon::run_homing() {

@@ -9,6 +9,7 @@
 
 #include "core/control_message.hpp"
 #include "core/fetch_request.hpp"
+#include "core/file_listing.hpp"
 
 namespace fg {
 namespace {
@@ -192,6 +193,40 @@ std::variant<OperatorCommand, std::string> read_fetch(const Json& j, const std::
     return OperatorCommand{std::get<op::Fetch>(std::move(fetch))};
 }
 
+// An integer field of `files`: absent or null -> nullopt; not an integer -> why not.
+std::variant<std::optional<std::int64_t>, std::string> integer_field(const Json& j,
+                                                                     const char* name,
+                                                                     const std::string& allowed) {
+    const auto it = j.find(name);
+    if (it == j.end() || it->is_null()) return std::optional<std::int64_t>{};
+    if (it->is_number_unsigned()) {
+        return std::optional<std::int64_t>{static_cast<std::int64_t>(
+            std::min<std::uint64_t>(it->get<std::uint64_t>(), INT64_MAX))};
+    }
+    if (it->is_number_integer()) return std::optional<std::int64_t>{it->get<std::int64_t>()};
+    return "\"" + std::string(name) + "\" must be " + allowed + " (got " +
+           std::string(it->type_name()) + ")";
+}
+
+// {"cmd":"files","since":1765572000000,"until":1765575600000,"limit":500}: every field
+// optional, checked by core/file_listing.
+std::variant<OperatorCommand, std::string> read_files(const Json& j, const std::string& cmd) {
+    static const std::set<std::string> kFiles = {"cmd", "since", "until", "limit", "id", "ts"};
+    if (auto bad = unknown_field(j, cmd, kFiles)) return *bad;
+    const std::string time = "an integer of Unix milliseconds >= 0, e.g. 1765572000000";
+    const auto since = integer_field(j, "since", time);
+    if (auto* bad = std::get_if<std::string>(&since)) return *bad;
+    const auto until = integer_field(j, "until", time);
+    if (auto* bad = std::get_if<std::string>(&until)) return *bad;
+    const auto limit =
+        integer_field(j, "limit", "an integer from 1 to " + std::to_string(kMaxListedFiles));
+    if (auto* bad = std::get_if<std::string>(&limit)) return *bad;
+    auto files = make_files(std::get<0>(since).value_or(0), std::get<0>(until),
+                            std::get<0>(limit).value_or(kDefaultListedFiles));
+    if (auto* bad = std::get_if<std::string>(&files)) return *bad;
+    return OperatorCommand{std::get<op::Files>(files)};
+}
+
 // The command named by `cmd` (a row of the one command table), its fields
 // checked (not the heading's range).
 std::variant<OperatorCommand, std::string> read_command(const Json& j, const std::string& cmd) {
@@ -202,6 +237,7 @@ std::variant<OperatorCommand, std::string> read_command(const Json& j, const std
         return "unknown cmd \"" + quoted_input(cmd) + "\"; allowed: " + allowed_cmds();
     }
     if (spec->arg == CommandArg::File) return read_fetch(j, cmd);
+    if (spec->arg == CommandArg::Span) return read_files(j, cmd);
     if (auto bad = unknown_field(j, cmd, spec->takes_heading() ? kPoint : kBare)) return *bad;
     if (!spec->takes_heading()) return spec->make(0.0, {});
     const auto it = j.find("heading");
@@ -284,6 +320,10 @@ std::string ack_json(const CommandId& id, const CommandResult& result) {
     j["id"] = id_json(id);
     j["ok"] = result.ok;
     if (!result.ok) j["error"] = result.error;
+    if (result.ok && result.listing) {
+        j["files"] = result.listing->files;
+        j["next"] = result.listing->next ? OrderedJson(*result.listing->next) : OrderedJson();
+    }
     return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
 }
 
@@ -299,23 +339,36 @@ std::string command_json(const OperatorCommand& command, const CommandId& id,
         j["file"] = f->file;
         if (!f->chunks.empty()) j["chunks"] = f->chunks;
     }
+    if (const auto* f = std::get_if<op::Files>(&command)) {
+        j["since"] = f->since;
+        if (f->until) j["until"] = *f->until;
+        j["limit"] = f->limit;
+    }
     if (!std::holds_alternative<std::monostate>(id)) j["id"] = id_json(id);
     if (ts) j["ts"] = *ts;
     return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
 }
 
 std::optional<CommandAck> parse_ack(std::string_view payload) {
-    if (payload.size() > 2 * kMaxCommandPayload) return std::nullopt;
+    if (payload.size() > kMaxAckPayload) return std::nullopt;
     const Json j = Json::parse(payload.begin(), payload.end(), nullptr, false);
     if (!j.is_object()) return std::nullopt;
     const auto ok = j.find("ok");
     if (ok == j.end() || !ok->is_boolean()) return std::nullopt;
     auto id = read_id(j);
     if (!std::holds_alternative<CommandId>(id)) return std::nullopt;
-    CommandAck ack{std::get<CommandId>(id), ok->get<bool>(), {}};
+    CommandAck ack{std::get<CommandId>(id), ok->get<bool>(), {}, {}};
     const auto error = j.find("error");
     if (error != j.end() && error->is_string()) ack.error = error->get<std::string>();
     if (!ack.ok && ack.error.empty()) ack.error = "(the tower gave no reason)";
+    if (const auto files = j.find("files"); files != j.end() && files->is_array()) {
+        FileListing listing;
+        for (const auto& f : *files)
+            if (f.is_string()) listing.files.push_back(f.get<std::string>());
+        if (const auto next = j.find("next"); next != j.end() && next->is_number_integer())
+            listing.next = next->get<std::int64_t>();
+        ack.listing = std::move(listing);
+    }
     return ack;
 }
 

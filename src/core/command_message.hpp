@@ -6,6 +6,7 @@
 //                {"cmd":"sweep","id":"a2","ts":1766000000000}   sent at ts (Unix ms)
 //   CommandAck   {"id":"a1","ok":true}
 //                {"id":"a1","ok":false,"error":"..."}
+//                {"id":"a3","ok":true,"files":["RGB/1766000000123.jxl"],"next":null}  (files)
 //
 // `id` is optional (null is the same as absent): a string of 1 to
 // kMaxCommandIdBytes bytes or an integer, echoed unchanged in the ack (null
@@ -37,6 +38,8 @@ namespace fg {
 
 inline constexpr std::size_t kMaxCommandPayload = 4096;
 inline constexpr std::size_t kMaxCommandIdBytes = 128;
+/// The longest CommandAck parse_ack reads: a `files` page of kMaxListedFiles names.
+inline constexpr std::size_t kMaxAckPayload = 64 * 1024;
 
 /// A Command's `id`: absent (null in the ack), an integer or a string.
 using CommandId = std::variant<std::monostate, std::int64_t, std::string>;
@@ -67,6 +70,7 @@ struct CommandAck {
     CommandId id;
     bool ok = false;
     std::string error;
+    std::optional<FileListing> listing;  ///< a `files` answer's "files" and "next"
 };
 
 /// A CommandAck payload -> its fields; nullopt when it is not one.

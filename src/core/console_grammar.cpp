@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/fetch_request.hpp"
+#include "core/file_listing.hpp"
 #include "core/text.hpp"
 
 namespace fg {
@@ -110,6 +111,12 @@ ConsoleParse parse_fetch(Iter it, Iter last) {
     return ConsoleCommand{OperatorCommand{std::get<op::Fetch>(std::move(fetch))}};
 }
 
+ConsoleParse parse_files(Iter it, Iter last) {
+    auto files = parse_files_words(rest_trimmed(it, last));
+    if (auto* bad = std::get_if<std::string>(&files)) return error("'files': " + *bad);
+    return ConsoleCommand{OperatorCommand{std::get<op::Files>(files)}};
+}
+
 ConsoleParse no_argument(const ConsoleWord& w, Iter it, Iter last, ConsoleCommand command) {
     const std::string_view arg = rest_trimmed(it, last);
     if (!arg.empty()) {
@@ -128,6 +135,8 @@ ConsoleParse parse_arguments(const ConsoleWord& w, Iter it, Iter last) {
                 return parse_line(*spec, it, last);
             case CommandArg::File:
                 return parse_fetch(it, last);
+            case CommandArg::Span:
+                return parse_files(it, last);
             case CommandArg::None:
                 return no_argument(w, it, last, spec->make(0.0, {}));
         }

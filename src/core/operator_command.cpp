@@ -42,6 +42,10 @@ constexpr std::array<CommandSpec, std::variant_size_v<OperatorCommand>> kTable =
      "send the saved image FILE (RGB/1765572000123.jxl) to the station in chunks; optional "
      "chunk indices resend only those",
      make_fetch},
+    {"files", "", CommandArg::Span, true,
+     "list the saved images captured from SINCE to UNTIL (Unix ms; default: all), oldest "
+     "first",
+     make_bare<op::Files>},
 }};
 
 char lower(char c) {
@@ -63,6 +67,7 @@ std::string CommandSpec::usage() const {
     if (arg == CommandArg::Heading) s += " HDG";
     if (arg == CommandArg::Line) s += " CMD";
     if (arg == CommandArg::File) s += " FILE [CHUNK...]";
+    if (arg == CommandArg::Span) s += " [SINCE [UNTIL]]";
     return s;
 }
 

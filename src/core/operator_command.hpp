@@ -17,15 +17,25 @@
 //   raw             CMD       no         send the line CMD to the motor controller
 //   fetch           FILE      yes        send a saved image to the station in chunks
 //                                        (issue 14; JSON "file" and optional "chunks")
+//   files           SPAN      yes        list the saved images of a span of capture times
+//                                        (core/file_listing.hpp; JSON "since", "until",
+//                                        "limit"); the answer carries the names
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "core/time.hpp"
+
 namespace fg {
+
+/// The most names one `files` answer holds (about 25 bytes each), and its default.
+inline constexpr std::uint32_t kMaxListedFiles = 1000;
+inline constexpr std::uint32_t kDefaultListedFiles = 500;
 
 namespace op {
 struct Point {
@@ -44,17 +54,32 @@ struct Fetch {
     std::vector<std::uint32_t> chunks;  ///< ascending, no duplicates; empty: every chunk
     bool operator==(const Fetch&) const = default;
 };
+/// List the saved images with since <= capture time < until (core/file_listing.hpp).
+struct Files {
+    UnixMs since = 0;
+    std::optional<UnixMs> until;                ///< nullopt: up to the newest
+    std::uint32_t limit = kDefaultListedFiles;  ///< names in one answer, [1, kMaxListedFiles]
+    bool operator==(const Files&) const = default;
+};
 }  // namespace op
 
-using OperatorCommand =
-    std::variant<op::Point, op::Sweep, op::Pause, op::Capture, op::Init, op::Raw, op::Fetch>;
+using OperatorCommand = std::variant<op::Point, op::Sweep, op::Pause, op::Capture, op::Init,
+                                     op::Raw, op::Fetch, op::Files>;
+
+/// What a `files` command answers: a page of saved images (the ack's "files", "next").
+struct FileListing {
+    std::vector<std::string> files;  ///< "<camera>/<ms>.jxl", oldest first
+    std::optional<UnixMs> next;      ///< `since` of the next page; nullopt: none
+    bool operator==(const FileListing&) const = default;
+};
 
 struct CommandResult {
     bool ok = true;
-    std::string error;  ///< when !ok: what was wrong and what is allowed
+    std::string error;                   ///< when !ok: what was wrong and what is allowed
+    std::optional<FileListing> listing;  ///< `files` only: what it found
 
     static CommandResult success() { return {}; }
-    static CommandResult failure(std::string why) { return {false, std::move(why)}; }
+    static CommandResult failure(std::string why) { return {false, std::move(why), {}}; }
 };
 
 /// What a command word takes after it.
@@ -63,6 +88,7 @@ enum class CommandArg {
     Heading,  ///< a number of degrees ("point HDG", JSON "heading")
     Line,     ///< the rest of the line, verbatim ("raw CMD"; console only)
     File,     ///< a saved image and optional chunk indices ("fetch FILE [CHUNK...]")
+    Span,     ///< capture times, Unix ms ("files [SINCE [UNTIL]]", JSON "since"/"until")
 };
 
 /// One row of the vocabulary.

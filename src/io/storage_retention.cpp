@@ -11,6 +11,7 @@
 #include <thread>
 #include <utility>
 
+#include "core/file_listing.hpp"
 #include "core/unannounced_files.hpp"  // saved_file_timestamp
 #include "io/posix_file.hpp"           // errno_text
 #include "io/storage_space.hpp"
@@ -201,6 +202,11 @@ StorageStats StorageRetention::Impl::snapshot() const {
 
 StorageStats StorageRetention::stats() const {
     return impl_->snapshot();
+}
+
+FileListing StorageRetention::list(const op::Files& request) const {
+    std::lock_guard lock(impl_->mu);
+    return list_files(impl_->index.entries(), request);
 }
 
 }  // namespace fg

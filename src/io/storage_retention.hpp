@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/operator_command.hpp"  // op::Files, FileListing
 #include "core/retention_policy.hpp"
 #include "io/saved_file_scan.hpp"  // ListedFile
 
@@ -75,6 +76,8 @@ class StorageRetention {
     /// `check_writes`: also try to create a file in the root (StorageStats::read_only).
     void request_sweep(bool check_writes = false);
     StorageStats stats() const;
+    /// Any thread: a page of the indexed images (the `files` command, core/file_listing.hpp).
+    FileListing list(const op::Files& request) const;
 
   private:
     struct Impl;

@@ -8,6 +8,23 @@ namespace fg::test {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
+std::set<std::string> saved_files(const std::filesystem::path& root) {
+    namespace fs = std::filesystem;
+    std::set<std::string> files;
+    std::error_code ec;
+    for (fs::directory_iterator cam(root, ec), end; !ec && cam != end; cam.increment(ec)) {
+        const std::string camera = cam->path().filename().string();
+        if (!cam->is_directory() || camera.starts_with(".") || camera == "panorama") continue;
+        std::error_code ec2;
+        for (fs::directory_iterator f(cam->path(), ec2); !ec2 && f != end; f.increment(ec2)) {
+            const std::string name = f->path().filename().string();
+            if (f->path().extension() == ".jxl" && !name.starts_with("."))
+                files.insert(camera + "/" + name);
+        }
+    }
+    return files;
+}
+
 std::string topic(const std::string& leaf) {
     return "GGS/FWT/T01/" + leaf;
 }

@@ -20,6 +20,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ using JsonPred = std::function<bool(const Json&)>;
 
 /// "GGS/FWT/T01/" + leaf: the test tower's topics.
 std::string topic(const std::string& leaf);
+/// Every saved image under a tower's storage root, as "<camera>/<ms>.jxl" (not the
+/// panorama folder, not temp or hidden files).
+std::set<std::string> saved_files(const std::filesystem::path& root);
 /// How often `what` occurs in `text` (overlapping occurrences count).
 std::size_t count_of(const std::string& text, const std::string& what);
 

@@ -69,5 +69,19 @@ TEST_F(CommandHandlerTest, AMalformedPayloadIsRefusedKeepingTheIdItCouldRead) {
     EXPECT_EQ(handler_.refused(), 2u);
 }
 
+TEST_F(CommandHandlerTest, ARepeatedIdRunsOnceButAListingIsNotRememberedAndRunsAgain) {
+    handler_.on_message(R"({"cmd":"capture","id":"r1"})", false);
+    handler_.on_message(R"({"cmd":"capture","id":"r1"})", false);
+    EXPECT_EQ(ran_, std::vector<std::string>{"capture from mqtt"});
+    // A `files` page may be 25 KB: kept for every id, a chatty station would fill memory.
+    result_.listing = FileListing{{"RGB/1.jxl"}, std::nullopt};
+    handler_.on_message(R"({"cmd":"files","id":"l1"})", false);
+    handler_.on_message(R"({"cmd":"files","id":"l1"})", false);
+    EXPECT_EQ(ran_, (std::vector<std::string>{"capture from mqtt", "files from mqtt",
+                                              "files from mqtt"}));
+    ASSERT_EQ(acks_.size(), 4u);
+    EXPECT_EQ(acks_[3].at("files"), Json::array({"RGB/1.jxl"}));
+}
+
 }  // namespace
 }  // namespace fg

@@ -80,8 +80,9 @@ TEST(CommandMessage, RefusesABadIdWithANullId) {
 TEST(CommandMessage, RefusalsKeepTheIdOnceItIsValid) {
     const auto r = refused(R"({"cmd":"jump","id":"k9"})");
     EXPECT_EQ(std::get<std::string>(r.id), "k9");
-    EXPECT_EQ(r.error,
-              "Command: unknown cmd \"jump\"; allowed: point, sweep, pause, capture, init, fetch");
+    EXPECT_EQ(
+        r.error,
+        "Command: unknown cmd \"jump\"; allowed: point, sweep, pause, capture, init, fetch, files");
 }
 
 TEST(CommandMessage, RefusesEmptyAndBlank) {

@@ -35,9 +35,10 @@ TEST(CommandTable, WordsAreFoundExactlyOrIgnoringCaseOnRequest) {
 }
 
 TEST(CommandTable, ListsShowTheArgumentsAndLeaveOutConsoleOnlyCommandsForMqtt) {
-    EXPECT_EQ(command_list(true, false), "point, sweep, pause, capture, init, fetch");
+    EXPECT_EQ(command_list(true, false), "point, sweep, pause, capture, init, fetch, files");
     EXPECT_EQ(command_list(false, true),
-              "point HDG, sweep, pause, capture, init, raw CMD, fetch FILE [CHUNK...]");
+              "point HDG, sweep, pause, capture, init, raw CMD, fetch FILE [CHUNK...], files "
+              "[SINCE [UNTIL]]");
 }
 
 TEST(CommandTable, TheConsoleAndTheCommandJsonAcceptEveryRowTheyShould) {
