@@ -190,7 +190,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 
 # firegimbal-ingest (tools/ingest, docs/ingest.md): its tests link the program's library
 # (its pure logic and names on disk); the e2e tests also run the program.
-foreach(t ingest_plan_test ingest_config_test ingest_staging_test)
+foreach(t ingest_plan_test ingest_catch_up_test ingest_config_test ingest_staging_test)
     target_link_libraries(${t} PRIVATE fg_ingest)
 endforeach()
 foreach(t ingest_e2e_test ingest_fetch_e2e_test ingest_workers_e2e_test ingest_tower_e2e_test

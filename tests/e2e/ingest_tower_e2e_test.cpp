@@ -1,6 +1,7 @@
 // The real tower and the real station: `firegimbal --sim` sending its saved files
 // ([delivery] mode = full, docs/delivery.md) to `firegimbal-ingest` through a real
-// mosquitto; and a tower in mode = none whose every announced image ingest fetches.
+// mosquitto; a tower in mode = none whose every announced image ingest fetches; and a
+// station that missed every CamEvent, which catches up from the tower's `files` listing.
 // Each archived image must be byte-identical to the file on the tower's disk.
 
 #include <gtest/gtest.h>
@@ -69,6 +70,41 @@ TEST_F(IngestTowerE2E, ATowerInModeNoneHasEveryAnnouncedImageFetched) {
     tower_.stop();
     EXPECT_EQ(run.terminate(), 0);
     EXPECT_NE(run.log().find("fetch 1 of 5 sent (whole file)"), std::string::npos) << run.log();
+}
+
+TEST_F(IngestTowerE2E, AStationThatMissedEveryCamEventCatchesUpFromTheTowersListing) {
+    tower_.config().cameras({"RGB", "NIR"}, 320, 240);
+    tower_.config().set("capture", "interval_s", 0.5).set("delivery", "chunk_kb", 8LL);
+    tower_.start();
+    ASSERT_TRUE(wait_online(probe_, 15s)) << tower_.log();
+    ASSERT_TRUE(wait_until([&] { return saved_files(tower_.storage()).size() >= 6; }, 30s))
+        << tower_.log();
+    // Paused and drained: every CamEvent went to a broker no station listened on.
+    probe_.publish(topic("Command"), R"({"cmd":"pause","id":"p"})");
+    ASSERT_TRUE(wait_status(probe_, [](const Json& s) {
+        return s.at("mode") == "pause" && s.at("encoder_backlog") == 0 && s.at("outbox_depth") == 0;
+    })) << tower_.log();
+    const auto saved = saved_files(tower_.storage());
+
+    // A new client id: no session, so nothing the broker kept; the tower is known from
+    // its retained Availability alone.
+    auto run = ingest("fetch_after_s = 0.5\ncatch_up_interval_s = 1\ncatch_up_settle_s = 0\n");
+    run.start();
+    for (const std::string& f : saved) {
+        const auto id = parse_image_id("T01/" + f);
+        ASSERT_TRUE(id) << f;
+        const fs::path file = archive() / ingest::archive_path(*id);
+        ASSERT_TRUE(wait_until([&] { return fs::exists(file); }, 30s)) << f << " not archived\n"
+                                                                       << run.log() << tower_.log();
+        EXPECT_EQ(read_file(file), read_file(tower_.storage() / f)) << f;
+    }
+    EXPECT_EQ(count_of(run.log(), "the tower holds it and it never came"), saved.size())
+        << run.log();
+    // Caught up: the cursor moved past them, so the next listings find nothing new.
+    EXPECT_TRUE(
+        wait_until([&] { return fs::exists(archive() / ingest::cursor_path("T01")); }, 10s));
+    tower_.stop();
+    EXPECT_EQ(run.terminate(), 0);
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 // against one private mosquitto. The broker is killed and restarted and one worker is
 // SIGKILLed (and started again) while the towers capture; at the end every file saved
 // on either tower is in the archive, byte-identical, and none was archived twice.
+// A file whose CamEvent and chunks the broker acknowledged just before it was killed is
+// lost with the broker's memory; the workers' catch-up (the towers' `files` listing)
+// finds and fetches it.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -20,20 +23,6 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-/// Every saved image under a tower's storage root, as "<camera>/<ms>.jxl".
-std::set<std::string> saved_files(const fs::path& root) {
-    std::set<std::string> files;
-    std::error_code ec;
-    for (fs::directory_iterator cam(root, ec), end; !ec && cam != end; cam.increment(ec)) {
-        if (!cam->is_directory() || cam->path().filename().string().starts_with(".")) continue;
-        if (cam->path().filename() == "panorama") continue;
-        for (const auto& f : fs::directory_iterator(cam->path()))
-            if (f.path().extension() == ".jxl" && !f.path().filename().string().starts_with("."))
-                files.insert(cam->path().filename().string() + "/" + f.path().filename().string());
-    }
-    return files;
-}
 
 class StationE2E : public TowerTest {
   protected:
@@ -56,7 +45,8 @@ class StationE2E : public TowerTest {
     IngestUnderTest worker(const std::string& name) {
         const fs::path ini = dir_.path() / (name + ".ini");
         write_file(ini,
-                   "[ingest]\nfetch_after_s = 2\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n");
+                   "[ingest]\nfetch_after_s = 2\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n"
+                   "catch_up_interval_s = 1\ncatch_up_settle_s = 3\n");
         return IngestUnderTest(
             {"-b", broker_.uri(), "--archive", archive().string(), "--group", "station", "-c",
              ini.string(), "--client-id", name, "--log-level", "debug"},

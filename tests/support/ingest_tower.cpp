@@ -125,6 +125,10 @@ bool FakeTower::wait_fetches(std::size_t n, std::chrono::milliseconds timeout) c
 }
 
 void FakeTower::on_command(std::string payload) {
+    // A worker's catch-up listing (`files`) is not what the fetch tests count; this tower
+    // does not answer it, as an older tower would not.
+    const auto j = nlohmann::json::parse(payload, nullptr, false);
+    if (j.is_object() && j.value("cmd", "") == "files") return;
     {
         std::lock_guard lock(mutex_);
         fetches_.push_back(payload);

@@ -110,6 +110,9 @@ TEST(IngestPlan, SharedSubscriptionsCarryTheGroup) {
     EXPECT_EQ(subs[0], "$share/station/GGS/FWT/+/CamEvent");
     EXPECT_EQ(subs[1], "$share/station/GGS/FWT/+/Image/+");
     EXPECT_EQ(subscriptions("")[1], "GGS/FWT/+/Image/+");
+    // Never shared: a broker sends retained messages to no shared subscription.
+    EXPECT_EQ(subs.back(), "GGS/FWT/+/Availability");
+    EXPECT_EQ(parse_topic("GGS/FWT/T01/Availability").kind, Topic::Kind::Availability);
 }
 
 TEST(IngestPlan, ACamEventNamesItsImageByIdOrTowerAndFile) {

@@ -1,8 +1,8 @@
 # firegimbal-ingest: the station's side of full delivery (docs/ingest.md). fg_ingest is
 # everything but main(), so the unit tests link what the program runs.
-# The pure parts (ingest_layout, ingest_plan, ingest_metrics: no I/O, time passed in) are
-# here rather than in src/core, which holds the tower's logic.
-add_library(fg_ingest STATIC ingest_layout.cpp ingest_plan.cpp ingest_metrics.cpp
+# The pure parts (ingest_layout, ingest_plan, catch_up, ingest_metrics: no I/O, time
+# passed in) are here rather than in src/core, which holds the tower's logic.
+add_library(fg_ingest STATIC ingest_layout.cpp ingest_plan.cpp catch_up.cpp ingest_metrics.cpp
             ingest_config.cpp staging_area.cpp assembler.cpp ingest_worker.cpp ingest_client.cpp)
 target_include_directories(fg_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fg_ingest PUBLIC fg_io fg_core PahoMqttCpp::paho-mqttpp3 spdlog::spdlog

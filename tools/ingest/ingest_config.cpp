@@ -38,12 +38,12 @@ class IniApplier {
             source_ + ": [" + e.section + "] " + e.key + " = '" + e.value + "'";
         if (!seen_.insert(e.section + "." + e.key).second)
             throw IngestError(EX_CONFIG, where + ": the key is given twice");
-        const auto number = [&](double lo, double hi, bool lo_open) {
+        const auto number = [&](double lo, double hi, bool lo_open, const char* unit = "seconds") {
             const auto v = config::parse_number(e.value);
             const config::Range r{lo, hi, lo_open, false};
             if (!v || !r.contains(*v))
                 throw IngestError(EX_CONFIG,
-                                  where + ": must be a number of seconds in " + r.text());
+                                  where + ": must be a number of " + unit + " in " + r.text());
             return *v;
         };
         const auto integer = [&](long long lo, long long hi) {
@@ -80,6 +80,12 @@ class IniApplier {
             s_.claim_timeout = ms_from_seconds(number(0, 86400, true));
         } else if (k == "ingest.scan_interval_s") {
             s_.scan_interval = ms_from_seconds(number(0, 60, true));
+        } else if (k == "ingest.catch_up_interval_s") {
+            s_.catch_up.interval = ms_from_seconds(number(0, 86400, false));
+        } else if (k == "ingest.catch_up_settle_s") {
+            s_.catch_up.settle = ms_from_seconds(number(0, 86400, false));
+        } else if (k == "ingest.catch_up_horizon_h") {
+            s_.catch_up.horizon = ms_from_seconds(3600.0 * number(0, 24.0 * 3650, false, "hours"));
         } else if (k == "metrics.textfile") {
             s_.metrics_textfile = e.value;
         } else if (k == "metrics.interval_s") {
@@ -93,7 +99,9 @@ class IniApplier {
     static std::string allowed(const std::string& section) {
         static const std::map<std::string, std::string> keys = {
             {"mqtt", "username, password_file, ca_file, keepalive_s, session_expiry_s"},
-            {"ingest", "fetch, fetch_after_s, fetch_attempts, claim_timeout_s, scan_interval_s"},
+            {"ingest",
+             "fetch, fetch_after_s, fetch_attempts, claim_timeout_s, scan_interval_s, "
+             "catch_up_interval_s, catch_up_settle_s, catch_up_horizon_h"},
             {"metrics", "textfile, interval_s"}};
         const auto it = keys.find(section);
         if (it != keys.end()) return it->second;

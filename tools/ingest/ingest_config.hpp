@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "catch_up.hpp"
 #include "core/time.hpp"
 #include "ingest_plan.hpp"
 
@@ -46,6 +47,7 @@ struct Settings {
     FetchPolicy fetch;             ///< fetch, fetch_after_s, fetch_attempts
     Millis claim_timeout{60'000};  ///< claim_timeout_s (0, 86400]
     Millis scan_interval{1'000};   ///< scan_interval_s (0, 60]
+    CatchUpPolicy catch_up;        ///< catch_up_interval_s, catch_up_settle_s, catch_up_horizon_h
     // [metrics]
     std::filesystem::path metrics_textfile;  ///< textfile; empty: none written
     Millis metrics_interval{5'000};          ///< interval_s (0, 3600]

@@ -33,6 +33,10 @@ std::string staging_path(const ImageId& id) {
     return std::string(kStagingDir) + "/" + id.tower + "/" + id.camera + "/" + ms_text(id);
 }
 
+std::string cursor_path(const std::string& tower) {
+    return std::string(kStagingDir) + "/" + std::string(kCursorsDir) + "/" + tower;
+}
+
 std::string failed_path(const ImageId& id) {
     return std::string(kStagingDir) + "/" + std::string(kFailedDir) + "/" + id.tower + "/" +
            id.camera + "/" + ms_text(id);

@@ -12,6 +12,7 @@
 //   <archive>/.ingest/<tower>/<camera>/<ms>.claim.<t>  claimed at Unix ms t for assembly
 //   <archive>/.ingest/.failed/<tower>/<camera>/<ms>/    given up (fetch attempts exhausted)
 //   <archive>/.ingest/.clients/<client id>/           its lock: one process per client id
+//   <archive>/.ingest/.cursors/<tower>                 caught up to ({"until_ms"}, catch_up.hpp)
 
 #include <cstdint>
 #include <optional>
@@ -26,6 +27,7 @@ namespace fg::ingest {
 inline constexpr std::string_view kStagingDir = ".ingest";
 inline constexpr std::string_view kFailedDir = ".failed";  // never a tower name
 inline constexpr std::string_view kClientsDir = ".clients";
+inline constexpr std::string_view kCursorsDir = ".cursors";
 inline constexpr std::string_view kLayoutFile = "layout";
 inline constexpr std::string_view kExpectedFile = "expected";
 
@@ -35,6 +37,9 @@ std::string archive_path(const ImageId& id);
 std::string staging_path(const ImageId& id);
 /// ".ingest/.failed/<tower>/<camera>/<ms>", relative to the archive.
 std::string failed_path(const ImageId& id);
+
+/// ".ingest/.cursors/<tower>", relative to the archive.
+std::string cursor_path(const std::string& tower);
 
 /// "<index>_<offset>.chunk"
 std::string chunk_file_name(std::uint32_t index, std::uint64_t offset);

@@ -28,7 +28,8 @@ void family(std::string& out, const std::string& name, const char* type, const c
 CounterValues Counters::snapshot() const {
     return CounterValues{images_archived.load(), bytes_archived.load(), chunks_received.load(),
                          chunks_rejected.load(), duplicates.load(),     hash_failures.load(),
-                         fetches_sent.load(),    files_given_up.load(), staged_files.load()};
+                         fetches_sent.load(),    files_given_up.load(), listings_sent.load(),
+                         caught_up.load(),       staged_files.load()};
 }
 
 std::string prometheus_text(const CounterValues& c, const std::string& worker) {
@@ -47,6 +48,8 @@ std::string prometheus_text(const CounterValues& c, const std::string& worker) {
             c.hash_failures);
     counter("fetches_sent", "fetch Commands sent to towers for missing chunks.", c.fetches_sent);
     counter("files_given_up", "Images given up after every fetch attempt.", c.files_given_up);
+    counter("listings_sent", "files Commands sent to towers to catch up.", c.listings_sent);
+    counter("caught_up", "Images a tower listed that had not arrived (then fetched).", c.caught_up);
     family(out, "staged_files", "gauge", "Images being staged (at the last scan).", c.staged_files,
            l);
     return out;

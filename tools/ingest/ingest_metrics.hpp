@@ -22,7 +22,9 @@ struct CounterValues {
     std::uint64_t hash_failures = 0;
     std::uint64_t fetches_sent = 0;
     std::uint64_t files_given_up = 0;
-    std::uint64_t staged_files = 0;  ///< gauge: staging folders at the last scan
+    std::uint64_t listings_sent = 0;  ///< `files` Commands (catch_up.hpp)
+    std::uint64_t caught_up = 0;      ///< images a listing named that had not come
+    std::uint64_t staged_files = 0;   ///< gauge: staging folders at the last scan
 };
 
 struct Counters {
@@ -34,6 +36,8 @@ struct Counters {
     std::atomic<std::uint64_t> hash_failures{0};
     std::atomic<std::uint64_t> fetches_sent{0};
     std::atomic<std::uint64_t> files_given_up{0};
+    std::atomic<std::uint64_t> listings_sent{0};
+    std::atomic<std::uint64_t> caught_up{0};
     std::atomic<std::uint64_t> staged_files{0};
     CounterValues snapshot() const;
 };

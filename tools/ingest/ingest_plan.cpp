@@ -40,6 +40,7 @@ Topic parse_topic(std::string_view topic) {
     t.tower = std::string(parts[0]);
     if (parts.size() == 2 && parts[1] == "CamEvent") t.kind = Topic::Kind::CamEvent;
     if (parts.size() == 2 && parts[1] == "CommandAck") t.kind = Topic::Kind::CommandAck;
+    if (parts.size() == 2 && parts[1] == "Availability") t.kind = Topic::Kind::Availability;
     if (parts.size() == 3 && parts[1] == "Image" &&
         config::is_name(parts[2], config::kMaxCameraName)) {
         t.kind = Topic::Kind::Image;
@@ -51,7 +52,7 @@ Topic parse_topic(std::string_view topic) {
 std::vector<std::string> subscriptions(const std::string& group) {
     const std::string share = group.empty() ? std::string() : "$share/" + group + "/";
     return {share + "GGS/FWT/+/CamEvent", share + "GGS/FWT/+/Image/+",
-            share + "GGS/FWT/+/CommandAck"};
+            share + "GGS/FWT/+/CommandAck", "GGS/FWT/+/Availability"};
 }
 
 std::variant<ImageId, std::string> parse_cam_event(std::string_view payload) {

@@ -16,16 +16,19 @@
 
 namespace fg::ingest {
 
-/// What the topics say. `GGS/FWT/<tower>/CamEvent`, `.../Image/<camera>`, `.../CommandAck`.
+/// What the topics say. `GGS/FWT/<tower>/CamEvent`, `.../Image/<camera>`, `.../CommandAck`,
+/// `.../Availability`.
 struct Topic {
-    enum class Kind { CamEvent, Image, CommandAck, Other };
+    enum class Kind { CamEvent, Image, CommandAck, Availability, Other };
     Kind kind = Kind::Other;
     std::string tower;
     std::string camera;  ///< Image only
 };
 Topic parse_topic(std::string_view topic);
 
-/// The subscriptions: plain, or `$share/<group>/...` when group is not empty.
+/// The subscriptions: plain, or `$share/<group>/...` when group is not empty; the last,
+/// Availability, is never shared: its retained messages (a broker sends none to a shared
+/// subscription) name every tower, the ones catch_up.hpp lists.
 std::vector<std::string> subscriptions(const std::string& group);
 
 /// The image a CamEvent announces (its "id", else "tower" + "file"), or why not.

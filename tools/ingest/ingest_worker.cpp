@@ -11,6 +11,11 @@ void IngestWorker::on_message(const std::string& topic, std::string_view payload
     std::lock_guard lock(busy_);
     if (stopped_) return;
     const Topic t = parse_topic(topic);
+    if (t.kind == Topic::Kind::CamEvent || t.kind == Topic::Kind::Image ||
+        t.kind == Topic::Kind::Availability) {
+        std::lock_guard soon(soon_mutex_);
+        towers_seen_.insert(t.tower);
+    }
     switch (t.kind) {
         case Topic::Kind::Image:
             on_chunk(t, payload, now);
@@ -19,8 +24,9 @@ void IngestWorker::on_message(const std::string& topic, std::string_view payload
             on_cam_event(payload, now);
             break;
         case Topic::Kind::CommandAck:
-            on_fetch_ack(payload);
+            on_ack(t, payload, now);
             break;
+        case Topic::Kind::Availability:  // the tower is known now: catch_up lists it
         case Topic::Kind::Other:
             break;
     }
@@ -69,6 +75,80 @@ void IngestWorker::on_cam_event(std::string_view payload, UnixMs now) {
     if (staging_.archived(id)) return;  // a resent CamEvent of an image we have
     if (auto err = staging_.mark_expected(id, now); !err.empty())
         spdlog::error("{}: CamEvent not noted: {}", id.text(), err);
+}
+
+void IngestWorker::on_ack(const Topic& topic, std::string_view payload, UnixMs now) {
+    if (const auto files = parse_files_ack(payload)) return on_files_ack(topic.tower, *files, now);
+    on_fetch_ack(payload);
+}
+
+// Whichever worker gets the answer acts on it: what it notes is on the shared disk.
+void IngestWorker::on_files_ack(const std::string& tower, const FilesAck& ack, UnixMs now) {
+    if (!ack.ok) {
+        if (listing_log_.allow(Clock::now()))
+            spdlog::warn(
+                "{}: the tower refused to list its images: {} (catching up needs a "
+                "tower that knows the files Command; {} similar suppressed)",
+                tower, ack.error, listing_log_.take_suppressed());
+        return;
+    }
+    std::size_t found = 0;
+    for (const std::string& file : ack.files) {
+        const auto id = parse_image_id(tower + "/" + file);
+        std::error_code ec;
+        if (!id || staging_.archived(*id) || std::filesystem::exists(staging_.staging_dir(*id), ec))
+            continue;
+        if (auto err = staging_.mark_expected(*id, now); !err.empty()) {
+            spdlog::error("{}: listed by the tower, not noted: {}", id->text(), err);
+            continue;
+        }
+        spdlog::info("{}: the tower holds it and it never came: expecting it", id->text());
+        ++found;
+    }
+    counters_.caught_up += found;
+    if (const auto rest = next_page(ack)) {
+        std::lock_guard lock(soon_mutex_);
+        pages_soon_.emplace_back(tower, *rest);
+        return;
+    }
+    if (ack.next)
+        spdlog::warn("{}: its listing's next page {} is outside the span", tower, *ack.next);
+    if (auto err = staging_.advance_cursor(tower, ack.span.until); !err.empty())
+        spdlog::error("{}: catch-up cursor not saved: {}", tower, err);
+}
+
+bool IngestWorker::send_listing(const std::string& tower, const Span& span, UnixMs now) {
+    if (!sender_.send("GGS/FWT/" + tower + "/Command", files_command(span, now))) return false;
+    ++counters_.listings_sent;
+    spdlog::debug("{}: asked for its images captured in [{}, {})", tower, span.since, span.until);
+    return true;
+}
+
+void IngestWorker::catch_up(UnixMs now) {
+    std::vector<std::pair<std::string, Span>> pages;
+    std::set<std::string> towers;
+    {
+        std::lock_guard lock(soon_mutex_);
+        pages.swap(pages_soon_);
+        towers = towers_seen_;
+    }
+    for (const auto& [tower, span] : pages)
+        send_listing(tower, span, now);
+    if (!settings_.catch_up.enabled()) return;
+    const bool due = now >= next_catch_up_;
+    if (due)
+        for (const std::string& t : staging_.archived_towers())
+            towers.insert(t);
+    bool all_sent = true;
+    for (const std::string& tower : towers) {
+        if (!due && listed_.contains(tower)) continue;  // a tower first seen is asked at once
+        const auto span = catch_up_span(staging_.cursor(tower), settings_.catch_up, now);
+        const bool sent = !span || send_listing(tower, *span, now);
+        if (sent) listed_.insert(tower);
+        all_sent = all_sent && sent;
+    }
+    // Not connected: try again at the next scan rather than an interval later.
+    if (due) next_catch_up_ = all_sent ? now + settings_.catch_up.interval.count() : now;
 }
 
 void IngestWorker::on_fetch_ack(std::string_view payload) {
@@ -168,6 +248,7 @@ void IngestWorker::scan(UnixMs now) {
     }
     for (const auto& [id, f] : soon)
         fetch(id, f, now);
+    catch_up(now);
     const StagingArea::Scan found = staging_.scan();
     for (const auto& c : found.claims) {
         if (now - c.at < settings_.claim_timeout.count()) continue;

@@ -1,7 +1,8 @@
 #pragma once
 // One ingest worker's behaviour: what it does with each message (stage a chunk, note a
 // CamEvent, read a fetch's answer) and on each periodic scan of the staging area (claim
-// complete files, recover stale claims, ask towers for missing chunks, give up).
+// complete files, recover stale claims, ask towers for missing chunks, give up, and
+// now and then ask each tower which images it holds, catch_up.hpp).
 // Decisions are ingest_plan's; the disk is StagingArea's; fetches go out through
 // a FetchSender (the MQTT client, or a test's fake).
 //
@@ -12,12 +13,14 @@
 // on_message is running and none will start (the shutdown's "finish the message in hand").
 
 #include <mutex>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "assembler.hpp"
+#include "catch_up.hpp"
 #include "core/rate_limiter.hpp"
 #include "ingest_config.hpp"
 #include "ingest_metrics.hpp"
@@ -44,7 +47,12 @@ class IngestWorker {
   private:
     void on_chunk(const Topic& topic, std::string_view payload, UnixMs now);
     void on_cam_event(std::string_view payload, UnixMs now);
+    void on_ack(const Topic& topic, std::string_view payload, UnixMs now);
     void on_fetch_ack(std::string_view payload);
+    void on_files_ack(const std::string& tower, const FilesAck& ack, UnixMs now);
+    /// Scan thread: every catch_up.interval, a listing of each known tower.
+    void catch_up(UnixMs now);
+    bool send_listing(const std::string& tower, const Span& span, UnixMs now);
     void complete(const ImageId& id, UnixMs now);
     void act(const StagingArea::Scanned& s, UnixMs now);
     void fetch(const ImageId& id, const Fetch& f, UnixMs now);
@@ -63,7 +71,12 @@ class IngestWorker {
     bool stopped_ = false;
     RateLimiter reject_log_{std::chrono::seconds(10)};  ///< on_message's thread only
     std::mutex soon_mutex_;
-    std::vector<std::pair<ImageId, Fetch>> soon_;  ///< fetch_soon's, for the next scan
+    std::vector<std::pair<ImageId, Fetch>> soon_;           ///< fetch_soon's, for the next scan
+    std::vector<std::pair<std::string, Span>> pages_soon_;  ///< next pages, for the next scan
+    std::set<std::string> towers_seen_;  ///< guarded by soon_mutex_: towers that sent to us
+    UnixMs next_catch_up_ = 0;           ///< scan thread only
+    std::set<std::string> listed_;       ///< scan thread only: towers asked since the start
+    RateLimiter listing_log_{std::chrono::minutes(10)};  ///< on_message's thread only
 };
 
 }  // namespace fg::ingest

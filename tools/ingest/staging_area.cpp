@@ -9,6 +9,8 @@
 #include <span>
 #include <sstream>
 
+#include "core/config_keys.hpp"
+#include "core/config_values.hpp"
 #include "io/posix_file.hpp"
 
 namespace fg::ingest {
@@ -164,6 +166,30 @@ std::string StagingArea::give_up(const ImageId& id) {
 void StagingArea::remove(const fs::path& dir) {
     std::error_code ec;
     fs::remove_all(dir, ec);
+}
+
+std::optional<UnixMs> StagingArea::cursor(const std::string& tower) const {
+    const auto text = read_small_file(archive_ / cursor_path(tower));
+    return text ? parse_time_mark(*text, "until_ms") : std::nullopt;
+}
+
+std::string StagingArea::advance_cursor(const std::string& tower, UnixMs until) {
+    if (const auto now = cursor(tower); now && *now >= until) return {};
+    const auto out =
+        write_bytes(archive_ / cursor_path(tower), time_mark_text("until_ms", until), true);
+    return out.status == WriteStatus::Failed ? out.error : std::string();
+}
+
+std::vector<std::string> StagingArea::archived_towers() const {
+    std::vector<std::string> towers;
+    std::error_code ec;
+    for (fs::directory_iterator t(archive_, ec), end; !ec && t != end; t.increment(ec)) {
+        const std::string name = t->path().filename().string();
+        // A tower's name, so it can be a topic level (not lost+found, not .ingest).
+        if (config::is_name(name, config::kMaxTowerName) && t->is_directory(ec))
+            towers.push_back(name);
+    }
+    return towers;
 }
 
 StagedFile StagingArea::inspect(const fs::path& dir, const ImageId& id) const {

@@ -55,6 +55,12 @@ class StagingArea {
     bool take_fetch(const ImageId& id, std::uint32_t attempt, UnixMs now);
     /// Moves the staging folder to .ingest/.failed/...; empty or the error.
     std::string give_up(const ImageId& id);
+    /// How far the tower's listing was caught up (catch_up.hpp); nullopt: never.
+    std::optional<UnixMs> cursor(const std::string& tower) const;
+    /// Moves it forward to `until` (never back: another worker may be ahead).
+    std::string advance_cursor(const std::string& tower, UnixMs until);
+    /// The towers with a folder in the archive (named as a tower may be).
+    std::vector<std::string> archived_towers() const;
     /// Removes a staging folder (or a claim) and everything in it.
     void remove(const std::filesystem::path& dir);
 
