@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "core/image_chunk.hpp"
+#include "core/text.hpp"
 
 namespace fg {
 
@@ -18,10 +19,6 @@ std::string shown(std::string_view text) {
     for (char& c : s)
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
     return "\"" + s + (text.size() > 80 ? "...\"" : "\"");
-}
-
-bool separator(char c) {
-    return c == ' ' || c == '\t' || c == ',';
 }
 
 }  // namespace
@@ -48,16 +45,7 @@ std::variant<op::Fetch, std::string> make_fetch(std::string_view file,
 }
 
 std::variant<op::Fetch, std::string> parse_fetch_words(std::string_view words) {
-    std::vector<std::string_view> parts;
-    std::size_t at = 0;
-    while (at < words.size()) {
-        while (at < words.size() && separator(words[at]))
-            ++at;
-        const std::size_t start = at;
-        while (at < words.size() && !separator(words[at]))
-            ++at;
-        if (at > start) parts.push_back(words.substr(start, at - start));
-    }
+    const auto parts = split_words(words, " \t,");
     if (parts.empty()) return "fetch needs FILE: " + std::string(kFileRule);
     std::vector<std::int64_t> chunks;
     for (std::size_t i = 1; i < parts.size(); ++i) {

@@ -2,29 +2,13 @@
 
 #include <charconv>
 
+#include "core/text.hpp"
+
 namespace fg {
 
 namespace {
 
 constexpr const char* kTimeRule = "Unix milliseconds >= 0, e.g. 1765572000000";
-
-bool blank(char c) {
-    return c == ' ' || c == '\t';
-}
-
-std::vector<std::string_view> words_of(std::string_view text) {
-    std::vector<std::string_view> words;
-    std::size_t at = 0;
-    while (at < text.size()) {
-        while (at < text.size() && blank(text[at]))
-            ++at;
-        const std::size_t start = at;
-        while (at < text.size() && !blank(text[at]))
-            ++at;
-        if (at > start) words.push_back(text.substr(start, at - start));
-    }
-    return words;
-}
 
 std::optional<std::int64_t> number_of(std::string_view word) {
     std::int64_t n = 0;
@@ -51,7 +35,7 @@ std::variant<op::Files, std::string> make_files(std::int64_t since,
 }
 
 std::variant<op::Files, std::string> parse_files_words(std::string_view words) {
-    const auto parts = words_of(words);
+    const auto parts = split_words(words, " \t");
     if (parts.size() > 2)
         return std::string("files takes at most SINCE and UNTIL (") + kTimeRule + ")";
     std::int64_t since = 0;
