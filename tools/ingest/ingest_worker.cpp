@@ -87,8 +87,9 @@ void IngestWorker::on_files_ack(const std::string& tower, const FilesAck& ack, U
     if (!ack.ok) {
         if (listing_log_.allow(Clock::now()))
             spdlog::warn(
-                "{}: the tower refused to list its images: {} (catching up needs a "
-                "tower that knows the files Command; {} similar suppressed)",
+                "{}: the tower did not list its images: {} (asked again in "
+                "catch_up_interval_s; a tower older than the files Command answers "
+                "'unknown cmd'; {} similar suppressed)",
                 tower, ack.error, listing_log_.take_suppressed());
         return;
     }
