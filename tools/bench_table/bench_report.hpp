@@ -34,6 +34,7 @@ struct RunResults {
     int nproc = 0;
     std::uint32_t width = 0;  ///< every camera's frame in the pool and daemon runs
     std::uint32_t height = 0;
+    int telemetry_hz = 20;  ///< the --sim daemon's simulated controller, lines a second
 };
 
 std::vector<Figure> figures(const RunResults& r);

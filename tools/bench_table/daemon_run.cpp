@@ -153,9 +153,13 @@ bool storage_quiet(const fs::path& root, std::chrono::milliseconds quiet,
 
 }  // namespace
 
-ThroughputSession::ThroughputSession(std::uint32_t width, std::uint32_t height, const fs::path& dir)
+ThroughputSession::ThroughputSession(std::uint32_t width, std::uint32_t height, int telemetry_hz,
+                                     const fs::path& dir)
     : tower_(std::make_unique<Tower>(dir)), width_(width), height_(height) {
     auto c = tower_->config(width, height);
+    // Pointed and still, each cycle triggers on the first stationary line after the
+    // previous kept trigger ([motion] reuse_rest): the line rate caps the cycles.
+    c.set("sim", "telemetry_hz", static_cast<long long>(telemetry_hz));
     c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
     // Issue 12's run: back to back, no settle frames, and no spacing between triggers (the
     // tests' tower spaces them 50 ms apart; with settle_frames 0 there is one trigger per

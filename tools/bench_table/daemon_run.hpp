@@ -58,7 +58,9 @@ struct Tower;
 class ThroughputSession {
   public:
     /// Starts the broker and the daemon; returns once the first CamEvent arrived (start-up).
-    ThroughputSession(std::uint32_t width, std::uint32_t height, const std::filesystem::path& dir);
+    /// `telemetry_hz`: the simulated controller's lines a second ([sim] telemetry_hz).
+    ThroughputSession(std::uint32_t width, std::uint32_t height, int telemetry_hz,
+                      const std::filesystem::path& dir);
     ~ThroughputSession();
     ThroughputSession(const ThroughputSession&) = delete;
     ThroughputSession& operator=(const ThroughputSession&) = delete;

@@ -3,10 +3,13 @@
 // harness as its motor controller, and the growth encodes; writes bench-table.md and
 // bench-table.json into --out and prints the Markdown.
 //
-//   fg-bench-table --out build/bench [--quick] [--size WxH]
+//   fg-bench-table --out build/bench [--quick] [--size WxH] [--telemetry-hz N]
 //
 // --size: every camera's frame in the pool and daemon runs (default 2464x2056): a larger
 // frame makes the encoders the limit instead of the capture cycle (docs/performance.md).
+// --telemetry-hz: the --sim daemon's controller, lines a second (default 20, the simulator's
+// and a typical controller's): a cycle held still triggers once a line, so at 20 lines/s
+// four cameras cannot save more than 80 frames/s; a faster stream shows the pipeline alone.
 //
 // FG_BENCH_SMOKE set (the ctest smoke pass): tiny frames and seconds-long runs, so the
 // harness is exercised end to end; its numbers mean nothing. Exit 0 when the table was
@@ -38,6 +41,7 @@ struct Mode {
     double pool_warmup_s = 1.0;
     double pool_s = 6.0;
     std::uint32_t width = 2464, height = 2056;
+    int telemetry_hz = 20;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> growth_sizes{
         {1232, 1028}, {2464, 2056}, {4000, 3000}};
     int growth_repeats = 5;
@@ -82,7 +86,7 @@ void throughput_turns(const Mode& m, const fs::path& work, RunResults& r) {
     const double baseline = own_peak_rss_mib().value_or(0.0);
     r.encoders.rounds.push_back(pool_turn(m, frames, work));
     std::cerr << "fg-bench-table: the daemon, --sim, throughput\n";
-    ThroughputSession daemon(m.width, m.height, work / "throughput");
+    ThroughputSession daemon(m.width, m.height, m.telemetry_hz, work / "throughput");
     for (int k = 0; k < m.lengths.rounds; ++k) {
         std::cerr << "fg-bench-table: the daemon's window " << k + 1 << "\n";
         daemon.window(m.lengths.warmup_s, m.lengths.measure_s);
@@ -98,6 +102,7 @@ RunResults measure(const Mode& m, const fs::path& work) {
     r.lengths = m.lengths;
     r.width = m.width;
     r.height = m.height;
+    r.telemetry_hz = m.telemetry_hz;
     r.nproc = static_cast<int>(std::thread::hardware_concurrency());
     throughput_turns(m, work, r);
     std::cerr << "fg-bench-table: the daemon on the harness's pty, reaction and idle\n";
@@ -131,6 +136,7 @@ int main(int argc, char** argv) {
     fs::path out;
     bool quick = false;
     std::optional<std::pair<std::uint32_t, std::uint32_t>> size;
+    std::optional<int> telemetry_hz;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--out" && i + 1 < argc) {
@@ -144,9 +150,20 @@ int main(int argc, char** argv) {
                           << "': expected WxH, each in [16, 8192] (a camera's limits)\n";
                 return 64;
             }
+        } else if (a == "--telemetry-hz" && i + 1 < argc) {
+            const std::string v = argv[++i];
+            const int hz = std::atoi(v.c_str());
+            if (std::to_string(hz) != v || hz < 1 || hz > 1000) {
+                std::cerr << "fg-bench-table: --telemetry-hz '" << v
+                          << "': expected lines a second, an integer in [1, 1000] ([sim] "
+                             "telemetry_hz)\n";
+                return 64;
+            }
+            telemetry_hz = hz;
         } else {
             std::cerr << "fg-bench-table: unknown argument '" << a
-                      << "': allowed --out DIR (required), --quick and --size WxH\n";
+                      << "': allowed --out DIR (required), --quick, --size WxH and "
+                         "--telemetry-hz N\n";
             return 64;
         }
     }
@@ -158,6 +175,7 @@ int main(int argc, char** argv) {
         fg::tune_malloc_for_large_frames();  // as the daemon does at start-up
         Mode m = mode_for(quick, std::getenv("FG_BENCH_SMOKE") != nullptr);
         if (size) std::tie(m.width, m.height) = *size;
+        if (telemetry_hz) m.telemetry_hz = *telemetry_hz;
         fs::create_directories(out);
         Table t;
         t.machine.nproc = static_cast<int>(std::thread::hardware_concurrency());
