@@ -60,10 +60,7 @@ TEST_F(FilesListingE2E, ListsEverySavedImageInPagesAndSpansAndRefusesBadFields) 
     ASSERT_TRUE(wait_online(probe_, 15s)) << tower_.log();
     ASSERT_TRUE(wait_until([&] { return saved_files(tower_.storage()).size() >= 10; }, 30s))
         << tower_.log();
-    probe_.publish(topic("Command"), R"({"cmd":"pause","id":"p"})");
-    ASSERT_TRUE(wait_status(probe_, [](const Json& s) {
-        return s.at("mode") == "pause" && s.at("encoder_backlog") == 0;
-    })) << tower_.log();
+    ASSERT_TRUE(pause_and_drain(probe_)) << tower_.log();
     const std::vector<std::string> saved = by_time(saved_files(tower_.storage()));
 
     const Json all = ask("");

@@ -80,10 +80,7 @@ TEST_F(IngestTowerE2E, AStationThatMissedEveryCamEventCatchesUpFromTheTowersList
     ASSERT_TRUE(wait_until([&] { return saved_files(tower_.storage()).size() >= 6; }, 30s))
         << tower_.log();
     // Paused and drained: every CamEvent went to a broker no station listened on.
-    probe_.publish(topic("Command"), R"({"cmd":"pause","id":"p"})");
-    ASSERT_TRUE(wait_status(probe_, [](const Json& s) {
-        return s.at("mode") == "pause" && s.at("encoder_backlog") == 0 && s.at("outbox_depth") == 0;
-    })) << tower_.log();
+    ASSERT_TRUE(pause_and_drain(probe_)) << tower_.log();
     const auto saved = saved_files(tower_.storage());
 
     // A new client id: no session, so nothing the broker kept; the tower is known from

@@ -60,20 +60,9 @@ class StationE2E : public TowerTest {
         const std::size_t target = saved_count() + more;
         return wait_until([&] { return saved_count() >= target; }, 30s);
     }
-    /// Pauses the tower and waits until it has nothing left to send: its saved files are
-    /// then final and every chunk of them is with the broker.
     void pause_and_drain(const std::string& tower) {
-        const std::string prefix = "GGS/FWT/" + tower + "/";
-        probe_.publish(prefix + "Command", R"({"cmd":"pause","id":"p"})");
-        const auto drained = probe_.wait_for(
-            [&](const Received& r) {
-                if (r.topic != prefix + "Status") return false;
-                const auto j = json_of(r);
-                return j && j->at("mode") == "pause" && j->at("encoder_backlog") == 0 &&
-                       j->at("outbox_depth") == 0 && j->at("image_backlog") == 0;
-            },
-            60s);
-        ASSERT_TRUE(drained) << tower << " never drained\n" << log_of(tower);
+        ASSERT_TRUE(test::pause_and_drain(probe_, tower)) << tower << " never drained\n"
+                                                          << log_of(tower);
     }
     std::string log_of(const std::string& tower) const {
         return tower == "T01" ? tower_.log() : second_.log();

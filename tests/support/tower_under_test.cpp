@@ -100,6 +100,22 @@ std::vector<Json> events(const MqttProbe& probe) {
     return v;
 }
 
+bool pause_and_drain(MqttProbe& probe, const std::string& tower,
+                     std::chrono::milliseconds timeout) {
+    const std::string prefix = "GGS/FWT/" + tower + "/";
+    probe.publish(prefix + "Command", R"({"cmd":"pause","id":"drain"})");
+    return probe
+        .wait_for(
+            [&](const Received& r) {
+                if (r.topic != prefix + "Status") return false;
+                const auto j = json_of(r);
+                return j && j->at("mode") == "pause" && j->at("encoder_backlog") == 0 &&
+                       j->at("outbox_depth") == 0 && j->at("image_backlog") == 0;
+            },
+            timeout)
+        .has_value();
+}
+
 bool wait_online(MqttProbe& probe, std::chrono::milliseconds timeout) {
     return probe.wait_for(MqttProbe::message_is(topic("Availability"), "online"), timeout)
         .has_value();

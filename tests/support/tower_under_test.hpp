@@ -109,6 +109,11 @@ std::optional<Json> wait_event(MqttProbe& probe, const JsonPred& pred,
                                std::chrono::milliseconds timeout = std::chrono::seconds(30));
 /// Every CamEvent received so far, oldest first.
 std::vector<Json> events(const MqttProbe& probe);
+/// Pauses `tower` (Command pause) and waits for a Status of it that is paused with nothing
+/// left to encode or send: its saved files are then final and every CamEvent and chunk
+/// is with the broker. False on timeout.
+bool pause_and_drain(MqttProbe& probe, const std::string& tower = "T01",
+                     std::chrono::milliseconds timeout = std::chrono::seconds(60));
 /// Waits for the retained Availability `online`.
 bool wait_online(MqttProbe& probe, std::chrono::milliseconds timeout = std::chrono::seconds(20));
 /// Sends `payload` on Command and returns the first CommandAck after it
