@@ -1,5 +1,6 @@
 #include "tests/support/tower_under_test.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <utility>
 
@@ -103,17 +104,26 @@ std::vector<Json> events(const MqttProbe& probe) {
 bool pause_and_drain(MqttProbe& probe, const std::string& tower,
                      std::chrono::milliseconds timeout) {
     const std::string prefix = "GGS/FWT/" + tower + "/";
-    probe.publish(prefix + "Command", R"({"cmd":"pause","id":"drain"})");
-    return probe
-        .wait_for(
-            [&](const Received& r) {
-                if (r.topic != prefix + "Status") return false;
-                const auto j = json_of(r);
-                return j && j->at("mode") == "pause" && j->at("encoder_backlog") == 0 &&
-                       j->at("outbox_depth") == 0 && j->at("image_backlog") == 0;
-            },
-            timeout)
-        .has_value();
+    const auto drained = [&](const Received& r) {
+        if (r.topic != prefix + "Status") return false;
+        const auto j = json_of(r);
+        return j && j->at("mode") == "pause" && j->at("encoder_backlog") == 0 &&
+               j->at("outbox_depth") == 0 && j->at("image_backlog") == 0;
+    };
+    // Sent again, with a fresh id, while no drained Status comes: a station that sees no
+    // answer resends (docs/mqtt-api.md, CommandAck). Once, under TSan, a pause sent
+    // right after a broker restart never reached the tower.
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    for (int n = 1; std::chrono::steady_clock::now() < until; ++n) {
+        probe.publish(prefix + "Command",
+                      R"({"cmd":"pause","id":"drain-)" + std::to_string(n) + "\"}");
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            until - std::chrono::steady_clock::now());
+        if (probe.wait_for(drained,
+                           std::min<std::chrono::milliseconds>(left, std::chrono::seconds(10))))
+            return true;
+    }
+    return false;
 }
 
 bool wait_online(MqttProbe& probe, std::chrono::milliseconds timeout) {
