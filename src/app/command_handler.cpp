@@ -56,7 +56,7 @@ std::string CommandHandler::answer(const CommandMessage& message) {
     std::string ack = ack_json(message.id, hooks_.execute(message.command, "mqtt"));
     // A listing changes nothing, so a repeat may run again; remembering its page (up to
     // 25 KB) for every id would let a chatty station fill the guard's memory.
-    if (!std::holds_alternative<op::Files>(message.command)) guard_.remember(message.id, ack, now);
+    if (!only_reads(message.command)) guard_.remember(message.id, ack, now);
     return ack;
 }
 

@@ -17,7 +17,7 @@ CommandResult Daemon::execute(const OperatorCommand& command, const std::string&
     CommandResult r = std::visit([this](const auto& c) { return run_command(c); }, command);
     if (r.ok) {
         spdlog::info("{}: {} done", source, command_name(command));
-        publish_status();
+        if (!only_reads(command)) publish_status();  // a listing changes nothing
     } else {
         spdlog::warn("{}: {} refused: {}", source, command_name(command), r.error);
     }

@@ -92,6 +92,10 @@ const char* command_name(const OperatorCommand& c) {
     return command_spec(c).name.data();  // the literals are NUL-terminated
 }
 
+bool only_reads(const OperatorCommand& c) {
+    return std::holds_alternative<op::Files>(c);
+}
+
 std::string command_list(bool mqtt_only, bool with_args) {
     std::string s;
     for (const CommandSpec& spec : kTable) {

@@ -118,6 +118,9 @@ const CommandSpec& command_spec(const OperatorCommand& command);
 
 /// "point", "sweep", ...: for logs and acknowledgements.
 const char* command_name(const OperatorCommand& c);
+/// True for a command that only reads (`files`): it changes no state, so the daemon
+/// publishes no Status after it and the repeat guard does not keep its answer.
+bool only_reads(const OperatorCommand& c);
 
 /// The commands as a list for an error or help: "point HDG, sweep, ..." (with_args)
 /// or "point, sweep, ..."; mqtt_only leaves out the console-only ones.

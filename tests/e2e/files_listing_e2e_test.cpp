@@ -48,6 +48,20 @@ class FilesListingE2E : public TowerTest {
         return ack.value_or(Json::object());
     }
     int asked_ = 0;
+    /// The Status messages received while `count` commands `cmd` ran one after the other.
+    int statuses_during(int count, const std::string& cmd) {
+        probe_.clear();
+        for (int i = 0; i < count; ++i)
+            probe_.publish(topic("Command"),
+                           R"({"cmd":")" + cmd + R"(","id":"s)" + std::to_string(i) + "\"}");
+        const std::string last = "s" + std::to_string(count - 1);
+        EXPECT_TRUE(wait_json(
+            probe_, "CommandAck", [&](const Json& j) { return j.value("id", "") == last; }, 10s));
+        int statuses = 0;
+        for (const Received& m : probe_.messages())
+            statuses += m.topic == topic("Status");
+        return statuses;
+    }
     static std::vector<std::string> names(const Json& ack) {
         return ack.value("files", std::vector<std::string>{});
     }
@@ -56,6 +70,8 @@ class FilesListingE2E : public TowerTest {
 TEST_F(FilesListingE2E, ListsEverySavedImageInPagesAndSpansAndRefusesBadFields) {
     tower_.config().cameras({"RGB", "NIR"}, 160, 120);
     tower_.config().set("capture", "interval_s", 0.3);
+    // No periodic Status during the test: each one seen follows a command or a change.
+    tower_.config().set("mqtt", "status_interval_s", 3600.0);
     tower_.start();
     ASSERT_TRUE(wait_online(probe_, 15s)) << tower_.log();
     ASSERT_TRUE(wait_until([&] { return saved_files(tower_.storage()).size() >= 10; }, 30s))
@@ -107,6 +123,11 @@ TEST_F(FilesListingE2E, ListsEverySavedImageInPagesAndSpansAndRefusesBadFields) 
         EXPECT_NE(ack.value("error", "").find(why), std::string::npos) << fields << ": " << ack;
         EXPECT_FALSE(ack.contains("files")) << ack;
     }
+
+    // A listing changes nothing, so it publishes no Status, as each pause does. The
+    // gimbal has long stopped: a Status seen now is one the commands caused.
+    EXPECT_LT(statuses_during(20, "files"), 5) << "a Status was published for a listing";
+    EXPECT_GE(statuses_during(20, "pause"), 20) << "the count above would miss a Status";
 
     const auto out = dir_.path() / "ctl.out";
     auto ctl = Process::spawn({bin_path("firegimbalctl"), "-b", broker_.uri(), "files"}, out);

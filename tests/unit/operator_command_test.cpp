@@ -24,6 +24,13 @@ TEST(CommandTable, EveryRowMakesTheCommandItNames) {
     EXPECT_EQ(names.size(), std::variant_size_v<OperatorCommand>);
 }
 
+TEST(CommandTable, OnlyTheListingOnlyReads) {
+    std::set<std::string_view> reading;
+    for (const CommandSpec& spec : command_table())
+        if (only_reads(spec.make(12.0, "p"))) reading.insert(spec.name);
+    EXPECT_EQ(reading, std::set<std::string_view>{"files"});
+}
+
 TEST(CommandTable, WordsAreFoundExactlyOrIgnoringCaseOnRequest) {
     ASSERT_NE(find_command("init"), nullptr);
     EXPECT_EQ(find_command("init")->name, "init");
