@@ -16,6 +16,7 @@ CycleSettings cycle_settings(const Config& c) {
     s.heading_tolerance_deg = c.motion.heading_tolerance_deg;
     s.arrival_tolerance_deg = c.motion.arrival_tolerance_deg;
     s.reuse_rest = c.motion.reuse_rest;
+    s.rest_line_max_age = Millis(c.motion.rest_line_max_age_ms);
     s.stable_samples = c.motion.stable_samples;
     s.stop_delay = Millis(c.motion.stop_delay_ms);
     s.stop_timeout = ms_from_seconds(c.motion.stop_timeout_s);

@@ -228,7 +228,7 @@ bool CaptureCycle::check_stop(TimePoint now, Actions& out) {
 // broke it, a break_rest() or telemetry silent for stop_timeout sends the stop after all.
 bool CaptureCycle::check_rest(TimePoint now, Actions& out) {
     const double goal = legs_.front();
-    if (rest_.holds(goal, now, s_)) return rest_.fresh() && begin_triggers(now);
+    if (rest_.holds(goal, now, s_)) return rest_.fresh(now, s_) && begin_triggers(now);
     reusing_ = false;
     legs_.clear();
     stop_requested_ = now;
@@ -265,7 +265,7 @@ bool CaptureCycle::fire_due_trigger(TimePoint now, Actions& out) {
     tag.heading_deg = last_ ? last_->hdg : 0.0;
     out.emplace_back(action::Trigger{tag});
     if (tag.keep) {
-        rest_.kept_triggered();
+        rest_.kept_triggered(now);
         phase_ = Phase::Collecting;
         kept_.begin(cycle_, now, s_.kept_frame_wait);
     } else {

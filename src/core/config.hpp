@@ -83,6 +83,7 @@ struct Config {
         double limit_max_deg =
             0.0;  ///< [motion] limit_max_deg: limited arc end (clockwise), deg [0, 360), 0
         bool reuse_rest = true;  ///< [motion] reuse_rest: no new stop while provably at rest
+        int rest_line_max_age_ms = 100;  ///< [motion] rest_line_max_age_ms: [0, 1000], 100
     } motion;
 
     /// The automatic sweep (docs/operations.md).

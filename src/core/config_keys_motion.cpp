@@ -17,6 +17,10 @@ std::vector<GlobalKey> motion_arrival_keys() {
              "triggers on the next still line (docs/capture-cycle.md)"},
             std::vector<std::pair<std::string, bool>>{{"true", true}, {"false", false}},
             [](Config& c) -> bool& { return c.motion.reuse_rest; }, "true"),
+        int_key<Config>({"motion", "rest_line_max_age_ms", "ms",
+                         "a reused rest triggers at once while its newest still line is at "
+                         "most this old; 0 = wait for a line after the previous kept trigger"},
+                        0, 1000, [](Config& c) -> int& { return c.motion.rest_line_max_age_ms; }),
     };
 }
 

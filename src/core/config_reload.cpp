@@ -42,6 +42,7 @@ std::vector<Row> tower_serial_motion_capture_rows() {
         FG_ROW(motion, limit_min_deg, motion.limit_min_deg, Live),
         FG_ROW(motion, limit_max_deg, motion.limit_max_deg, Live),
         FG_ROW(motion, reuse_rest, motion.reuse_rest, Live),
+        FG_ROW(motion, rest_line_max_age_ms, motion.rest_line_max_age_ms, Live),
         FG_ROW(capture, interval_s, capture.interval_s, Live),
         FG_ROW(capture, settle_frames, capture.settle_frames, Live),
         FG_ROW(capture, trigger_spacing_ms, capture.trigger_spacing_ms, Live),

@@ -45,6 +45,8 @@ CycleSettings validated_cycle_settings(CycleSettings s) {
     require(s.resume_after.count() >= 0, "resume_after must be >= 0 ms (0 = never)");
     require(s.kept_frame_wait.count() >= 0, "kept_frame_wait must be >= 0 ms (0 = no wait)");
     require(s.backlog_wait.count() >= 0, "backlog_wait must be >= 0 ms (0 = never wait)");
+    require(s.rest_line_max_age.count() >= 0,
+            "rest_line_max_age must be >= 0 ms (0 = a line after the last kept trigger)");
     (void)SweepPlan(s.plan);  // throws for a plan without stops, a negative dwell, ...
     return s;
 }

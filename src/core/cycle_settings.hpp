@@ -41,6 +41,10 @@ struct CycleSettings {
     /// provably at rest since, sends no new stop. Off here (the unit tests' cycle is
     /// DESIGN 2.4's); the daemon's default comes from [motion] reuse_rest, which is on.
     bool reuse_rest = false;
+    /// A reused rest triggers at once while its newest still line is at most this old;
+    /// 0 = only on a line received after the previous kept trigger ([motion]
+    /// rest_line_max_age_ms; docs/capture-cycle.md, Rest reuse).
+    Millis rest_line_max_age{0};
 };
 
 /// stop_delay is raised to at least this (DESIGN.md 2.3: never trigger sooner).

@@ -25,6 +25,13 @@ void RestWatch::on_line(const MotorTelemetry& t, TimePoint now, const CycleSetti
     fresh_ = true;
 }
 
+bool RestWatch::fresh(TimePoint now, const CycleSettings& s) const {
+    if (!commanded_) return false;
+    const bool young = s.rest_line_max_age.count() > 0 && now > kept_at_ &&
+                       now - last_line_ <= s.rest_line_max_age;
+    return fresh_ || young;
+}
+
 bool RestWatch::holds(double commanded, TimePoint now, const CycleSettings& s) const {
     return commanded_ && *commanded_ == commanded && now < expiry(s);
 }

@@ -181,6 +181,73 @@ TEST_F(RestReuse, AHoldBreaksTheRestEvenWhenItEndsNoCycle) {
     EXPECT_EQ(names(cc.set_hold(false, "", at(5000))), Strings{"kd118.00"});
 }
 
+// [motion] rest_line_max_age_ms: a reused cycle need not wait for the next line while the
+// newest still one is young. Each cycle's kept frame is answered 10 ms after its trigger.
+class RestReuseYoungLine : public ::testing::Test {
+  protected:
+    static CycleSettings young_line_settings() {
+        CycleSettings s = test::one_trigger_cycles();
+        s.reuse_rest = true;
+        s.kept_frame_wait = Millis(1000);
+        s.rest_line_max_age = Millis(100);
+        return s;
+    }
+    RestReuseYoungLine() : cc_(young_line_settings()) {}
+
+    Strings line(long ms, int is_moving = 1) {
+        MotorTelemetry t = test::stationary_at(118.0);
+        t.is_moving = is_moving;
+        return names(cc_.on_telemetry(t, at(ms)));
+    }
+    // Cycle `n`'s kept frame (triggered at `ms`) answered 10 ms later.
+    Strings answered(std::uint64_t n, long ms) {
+        EXPECT_EQ(names(cc_.on_kept_triggered(n, {"RGB"}, at(ms))), Strings{});
+        return names(cc_.on_kept_answered(n, "RGB", at(ms + 10)));
+    }
+
+    CaptureCycle cc_;
+};
+
+TEST_F(RestReuseYoungLine, CyclesFollowEachOtherAtOnceWhileTheNewestStillLineIsYoung) {
+    ASSERT_EQ(names(cc_.start(ControlMode::Point, 118.0, at(0))), Strings{"kd118.00"});
+    ASSERT_EQ(line(100), Strings{"keep 1 118.00"});
+    // No line since: cycles 2 and 3 trigger on their frames' answers, not on a line.
+    EXPECT_EQ(answered(1, 100), (Strings{"fin 1", "keep 2 118.00"}));
+    EXPECT_EQ(answered(2, 110), (Strings{"fin 2", "keep 3 118.00"}));
+    EXPECT_EQ(answered(3, 120), (Strings{"fin 3", "keep 4 118.00"}));
+}
+
+TEST_F(RestReuseYoungLine, AnOlderNewestLineMakesTheCycleWaitForTheNextOne) {
+    ASSERT_EQ(names(cc_.start(ControlMode::Point, 118.0, at(0))), Strings{"kd118.00"});
+    ASSERT_EQ(line(100), Strings{"keep 1 118.00"});
+    EXPECT_EQ(names(cc_.on_kept_triggered(1, {"RGB"}, at(100))), Strings{});
+    // Answered 101 ms after the newest line: cycle 2 waits for a line.
+    EXPECT_EQ(names(cc_.on_kept_answered(1, "RGB", at(201))), Strings{"fin 1"});
+    ASSERT_TRUE(cc_.next_deadline());
+    EXPECT_EQ(ms_of(*cc_.next_deadline()), 100 + 30000) << "only the rest's expiry is due";
+    EXPECT_EQ(line(210), Strings{"keep 2 118.00"});
+}
+
+TEST_F(RestReuseYoungLine, AMovingLineStillBreaksTheRestAndNoYoungLineRemains) {
+    ASSERT_EQ(names(cc_.start(ControlMode::Point, 118.0, at(0))), Strings{"kd118.00"});
+    ASSERT_EQ(line(100), Strings{"keep 1 118.00"});
+    EXPECT_EQ(line(105, 0), Strings{}) << "collecting: the gimbal stays until the frame answers";
+    // The rest is broken: cycle 2 stops the gimbal again, with its full stop delay.
+    EXPECT_EQ(answered(1, 106), (Strings{"fin 1", "kd118.00"}));
+    EXPECT_EQ(line(150), Strings{});
+    EXPECT_EQ(line(220), Strings{"keep 2 118.00"});
+}
+
+TEST_F(RestReuseYoungLine, OneCallNeverChainsCyclesWhenTheFramesAnswerAtTheTriggersInstant) {
+    CycleSettings s = young_line_settings();
+    s.kept_frame_wait = Millis(0);  // nothing to collect: each cycle ends at its trigger
+    CaptureCycle cc(s);
+    ASSERT_EQ(names(cc.start(ControlMode::Point, 118.0, at(0))), Strings{"kd118.00"});
+    EXPECT_EQ(names(cc.on_telemetry(test::stationary_at(118.0), at(100))),
+              (Strings{"keep 1 118.00", "fin 1"}));
+    EXPECT_EQ(names(cc.on_tick(at(101))), (Strings{"keep 2 118.00", "fin 2"}));
+}
+
 TEST(RestReuseGap, ATelemetryGapAsLongAsTheStopTimeoutBreaksTheRestEvenWhenLinesResume) {
     CycleSettings s = test::one_trigger_cycles();
     s.reuse_rest = true;

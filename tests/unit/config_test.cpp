@@ -102,6 +102,7 @@ const std::vector<BadValue> kBadValues = {
     {"motion", "stop_delay_ms", "99"},
     {"motion", "stop_timeout_s", "0.4"},
     {"motion", "reuse_rest", "yes"},
+    {"motion", "rest_line_max_age_ms", "1001"},
     {"capture", "interval_s", "86401"},
     {"capture", "settle_frames", "101"},
     {"capture", "trigger_spacing_ms", "-1"},
