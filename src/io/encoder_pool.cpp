@@ -1,5 +1,7 @@
 #include "io/encoder_pool.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -18,6 +20,7 @@
 #include "core/frame_queue.hpp"
 #include "io/atomic_writer.hpp"
 #include "io/thread_name.hpp"
+#include "io/thread_priority.hpp"
 
 namespace fg {
 namespace {
@@ -189,6 +192,8 @@ EncoderPool::EncoderPool(EncoderPoolSettings settings, Handlers handlers)
     for (std::size_t i = 0; i < impl.encoders.size(); ++i) {
         impl.workers.emplace_back([&impl, i, enc = impl.encoders[i].get()] {
             name_this_thread("fg-encode-" + std::to_string(i));
+            if (auto refused = make_this_thread_bulk())
+                spdlog::warn("encoder worker {}: stays at the normal priority: {}", i, *refused);
             impl.run_worker(*enc);
         });
     }
