@@ -20,8 +20,9 @@ SimTower::SimTower(const Config& config)
               names.push_back(c.name);
           return names;
       }()),
-      controller_(std::make_unique<SimController>(
-          io_, config.sim, config.motion.stationary_is_moving, config.sim.link)) {
+      controller_(std::make_unique<SimController>(io_, config.sim,
+                                                  config.motion.stationary_is_moving,
+                                                  config.sim.link, config.sim.start_heading_deg)) {
     if (!config.sim.control_fifo.empty()) {
         control_ = std::make_unique<ControlFifo>(io_, config.sim.control_fifo,
                                                  [this](const std::string& line) {

@@ -179,6 +179,7 @@ struct Config {
         int frame_cache_mb = 256;  ///< [sim] frame_cache_mb: views drawn once [0, 65536], 256
         std::string control_fifo;  ///< [sim] control_fifo: fault-injection FIFO path, empty = none
         std::string link;          ///< [sim] link: symlink to the --sim pty, empty = none
+        double start_heading_deg = 0.0;  ///< [sim] start_heading_deg: [0, 360), 0
     } sim;
 
     std::vector<CameraConfig> cameras;  ///< [camera.NAME] sections, 0..4

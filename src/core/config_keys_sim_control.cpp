@@ -4,7 +4,8 @@
 
 namespace fg::config {
 
-// The [sim] keys of the in-process simulator's plumbing: fault injection, view cache.
+// The [sim] keys of the in-process simulator's plumbing: fault injection, the start
+// heading, view cache.
 std::vector<GlobalKey> sim_control_keys() {
     return {
         text_key<Config>(
@@ -17,6 +18,10 @@ std::vector<GlobalKey> sim_control_keys() {
              "with --sim: the pty is opened through a symlink kept at this path, so "
              "`unplug on|off` can re-create it at the same path; empty = /dev/pts/N"},
             false, [](Config & c) -> auto& { return c.sim.link; }),
+        num_key<Config>(
+            {"sim", "start_heading_deg", "deg",
+             "with --sim: where the simulated gimbal stands at start-up"},
+            {0, 360, false, true}, [](Config & c) -> auto& { return c.sim.start_heading_deg; }),
         int_key<Config>(
             {"sim", "frame_cache_mb", "MB", "views kept once drawn; 0 = draw each"}, 0, 65536,
             [](Config & c) -> auto& { return c.sim.frame_cache_mb; }),

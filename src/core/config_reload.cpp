@@ -112,6 +112,7 @@ std::vector<Row> mqtt_sim_live_rows() {
         FG_ROW(sim, frame_cache_mb, sim.frame_cache_mb, Restart),
         FG_ROW(sim, control_fifo, sim.control_fifo, Restart),
         FG_ROW(sim, link, sim.link, Restart),
+        FG_ROW(sim, start_heading_deg, sim.start_heading_deg, Restart),
         FG_ROW(clock, earliest, clock.earliest_day, Live),
         FG_ROW(clock, unsynced, clock.unsynced, Live),
         FG_ROW(clock, require_sync, clock.require_sync, Live),

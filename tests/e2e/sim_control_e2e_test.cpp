@@ -81,6 +81,24 @@ TEST_F(SimControlE2E, TheInProcessSimulatorTakesFaultLinesFromItsControlFifo) {
     EXPECT_FALSE(fs::exists(fifo())) << "the FIFO is removed at exit";
 }
 
+// [sim] start_heading_deg: the simulated gimbal stands there from its first line, so a
+// daemon pointed there captures without a move (fg-bench-table's start-up figure).
+TEST_F(SimControlE2E, TheSimulatedGimbalStartsAtItsConfiguredHeading) {
+    tower_.config().set("sim", "start_heading_deg", 200.0);
+    tower_.config().set("capture", "control_code", 1LL).set("capture", "target_heading", 200.0);
+    tower_.start();
+    // From 0 at the tests' 180 deg/s the gimbal could not be near 200 for over a second.
+    const auto first = wait_status(
+        probe_, [](const Json& s) { return s["telemetry"].is_object(); }, 20s);
+    ASSERT_TRUE(first) << tower_.log();
+    EXPECT_NEAR(first->at("telemetry").at("hdg").get<double>(), 200.0, 0.5) << *first;
+    const auto event = wait_event(
+        probe_, [](const Json&) { return true; }, 20s);
+    ASSERT_TRUE(event) << tower_.log();
+    EXPECT_NEAR(event->at("heading").get<double>(), 2000, 5) << *event;
+    tower_.stop();
+}
+
 // The "controller goes silent": no telemetry at all (cable cut, controller hung).
 // Capture holds as telemetry_stale (nothing is taken at an unknown heading), the daemon
 // stays connected and keeps publishing Status, capture resumes when lines come back, and

@@ -128,6 +128,7 @@ const std::vector<BadValue> kBadValues = {
     {"sim", "smoke_bearing_deg", "360"},
     {"sim", "fov_deg", "1"},
     {"sim", "frame_cache_mb", "-1"},
+    {"sim", "start_heading_deg", "360"},
     {"camera.ACR", "backend", "gige"},
     {"camera.ACR", "pixel_format", "Mono16"},
     {"camera.ACR", "rotate", "cw90"},

@@ -91,7 +91,8 @@ Figure startup_figure(const RunResults& r) {
     return judged("startup", "start-up", goal, r.throughput->startup_s, 1.0, true,
                   fmt("%.3f s (n = 1)", r.throughput->startup_s),
                   "spawn of firegimbal --sim (4 cameras " + size_text(r) +
-                      ", interval 0) -> its first CamEvent received from the broker");
+                      ", interval 0, the simulated gimbal standing at the pointed "
+                      "heading) -> its first CamEvent received from the broker");
 }
 
 }  // namespace fg::bench

@@ -157,10 +157,13 @@ ThroughputSession::ThroughputSession(std::uint32_t width, std::uint32_t height, 
                                      const fs::path& dir)
     : tower_(std::make_unique<Tower>(dir)), width_(width), height_(height) {
     auto c = tower_->config(width, height);
-    // Pointed and still, each cycle triggers on the first stationary line after the
-    // previous kept trigger ([motion] reuse_rest): the line rate caps the cycles.
+    // Pointed and still, a cycle reuses the rest ([motion] reuse_rest) and triggers at
+    // once on a still line up to rest_line_max_age_ms old, else on the next line.
     c.set("sim", "telemetry_hz", static_cast<long long>(telemetry_hz));
     c.set("capture", "control_code", 1LL).set("capture", "target_heading", kHeadingDeg);
+    // The simulated gimbal starts where it is pointed: start-up measures the daemon, not
+    // the simulated motor's travel from 0 (0.9 s at the tests' 180 deg/s).
+    c.set("sim", "start_heading_deg", kHeadingDeg);
     // Issue 12's run: back to back, no settle frames, and no spacing between triggers (the
     // tests' tower spaces them 50 ms apart; with settle_frames 0 there is one trigger per
     // cycle, so it is said here rather than relied on).
