@@ -89,7 +89,7 @@ std::vector<Figure> throughput_figures(const RunResults& r) {
                       "4 sim cameras (1 RGB8, 3 Mono8) " + size_text(r) +
                           ", interval 0, no settle frames, pointed and still, telemetry " +
                           std::to_string(r.telemetry_hz) +
-                          " lines/s (a cycle waits for one), CamEvents to a "
+                          " lines/s (a still line up to 100 ms old starts a cycle), CamEvents to a "
                           "private mosquitto; both sides write, fsync and rename each file the "
                           "same way (EncoderPool) on the same disk");
     Figure f =
