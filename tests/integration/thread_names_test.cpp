@@ -16,6 +16,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "app/rendered_scene.hpp"
@@ -30,26 +31,37 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Every thread name of this process, from /proc/self/task/*/comm.
-std::set<std::string> thread_names() {
-    std::set<std::string> out;
+// Every thread of this process: its id and name, from /proc/self/task/*/comm.
+std::vector<std::pair<pid_t, std::string>> tasks() {
+    std::vector<std::pair<pid_t, std::string>> out;
     for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
         std::string name;
         std::getline(std::ifstream(task.path() / "comm"), name);
-        out.insert(name);
+        out.emplace_back(std::stoi(task.path().filename().string()), name);
     }
     return out;
 }
 
-// The thread ids of this process whose name is `name`.
-std::vector<pid_t> threads_named(const std::string& name) {
-    std::vector<pid_t> out;
-    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
-        std::string comm;
-        std::getline(std::ifstream(task.path() / "comm"), comm);
-        if (comm == name) out.push_back(std::stoi(task.path().filename().string()));
-    }
+std::set<std::string> thread_names() {
+    std::set<std::string> out;
+    for (const auto& [tid, name] : tasks())
+        out.insert(name);
     return out;
+}
+
+// The ids of the two encoder workers, fg-encode-0 and fg-encode-1.
+std::vector<pid_t> encoder_workers() {
+    std::vector<pid_t> out;
+    for (const auto& [tid, name] : tasks())
+        if (name == "fg-encode-0" || name == "fg-encode-1") out.push_back(tid);
+    return out;
+}
+
+EncoderPoolSettings two_workers_in(const test::TempDir& dir) {
+    EncoderPoolSettings s;
+    s.root = dir.path();
+    s.workers = 2;
+    return s;
 }
 
 std::string own_name() {
@@ -60,10 +72,7 @@ std::string own_name() {
 
 TEST(ThreadNames, EachEncoderWorkerIsNamedByItsIndex) {
     test::TempDir dir("fg-thread-names");
-    EncoderPoolSettings s;
-    s.root = dir.path();
-    s.workers = 2;
-    EncoderPool pool(s, {});
+    EncoderPool pool(two_workers_in(dir), {});
     EXPECT_TRUE(test::wait_until(
         [] {
             const auto names = thread_names();
@@ -75,19 +84,14 @@ TEST(ThreadNames, EachEncoderWorkerIsNamedByItsIndex) {
 
 TEST(ThreadPriority, EncoderWorkersAreBatchThreadsNicerThanTheRestOfTheProcess) {
     test::TempDir dir("fg-thread-priority");
-    EncoderPoolSettings s;
-    s.root = dir.path();
-    s.workers = 2;
-    EncoderPool pool(s, {});
+    EncoderPool pool(two_workers_in(dir), {});
+    // A worker names itself first, then lowers itself: wait until both have done both.
+    const auto batch = [](pid_t tid) { return ::sched_getscheduler(tid) == SCHED_BATCH; };
     std::vector<pid_t> workers;
-    // A worker is named before it lowers itself: wait for both to be both.
-    const auto lowered = [&](pid_t tid) { return ::sched_getscheduler(tid) == SCHED_BATCH; };
     ASSERT_TRUE(test::wait_until(
         [&] {
-            workers = threads_named("fg-encode-0");
-            const auto second = threads_named("fg-encode-1");
-            workers.insert(workers.end(), second.begin(), second.end());
-            return workers.size() == 2 && lowered(workers[0]) && lowered(workers[1]);
+            workers = encoder_workers();
+            return workers.size() == 2 && batch(workers[0]) && batch(workers[1]);
         },
         10s))
         << "the workers are not SCHED_BATCH";
