@@ -22,10 +22,7 @@ OperatorCommand to_command(const Options& o) {
     const CommandSpec* spec = find_command(o.command);
     if (!spec || !spec->over_mqtt) throw CtlError(kExUsage, "unknown command '" + o.command + "'");
     if (spec->arg == CommandArg::Span) {
-        std::string words;
-        for (const std::string& a : o.args)
-            words += a + " ";
-        auto files = parse_files_words(words);
+        auto files = parse_files_words(std::vector<std::string_view>(o.args.begin(), o.args.end()));
         if (auto* bad = std::get_if<std::string>(&files)) throw CtlError(kExUsage, *bad);
         return std::get<op::Files>(files);
     }

@@ -35,7 +35,10 @@ std::variant<op::Files, std::string> make_files(std::int64_t since,
 }
 
 std::variant<op::Files, std::string> parse_files_words(std::string_view words) {
-    const auto parts = split_words(words, " \t");
+    return parse_files_words(split_words(words, " \t"));
+}
+
+std::variant<op::Files, std::string> parse_files_words(const std::vector<std::string_view>& parts) {
     if (parts.size() > 2)
         return std::string("files takes at most SINCE and UNTIL (") + kTimeRule + ")";
     std::int64_t since = 0;

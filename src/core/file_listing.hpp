@@ -32,6 +32,8 @@ std::variant<op::Files, std::string> make_files(std::int64_t since,
 
 /// "[SINCE [UNTIL]]" (Unix ms, separated by blanks), as the console takes it.
 std::variant<op::Files, std::string> parse_files_words(std::string_view words);
+/// The same, already split into words (firegimbalctl's arguments).
+std::variant<op::Files, std::string> parse_files_words(const std::vector<std::string_view>& parts);
 
 /// The page as the console and firegimbalctl print it: one name a line, then what is
 /// left ("more: files NEXT" or "N file(s)").

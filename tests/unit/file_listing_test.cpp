@@ -117,5 +117,16 @@ TEST(FileListing, TheConsoleTakesSinceAndUntilAndPrintsOneNameALine) {
               "RGB/1.jxl\nNIR/1.jxl\n2 files; more from 7: files 7\n");
 }
 
+TEST(FileListing, ArgumentsAlreadySplitAreTakenWordForWord) {
+    using Words = std::vector<std::string_view>;
+    EXPECT_EQ(std::get<op::Files>(parse_files_words(Words{"10", "20"})), (op::Files{10, 20, 500}));
+    // firegimbalctl's one argument "10 20" is one word, not two numbers.
+    const auto joined = parse_files_words(Words{"10 20"});
+    ASSERT_TRUE(std::holds_alternative<std::string>(joined));
+    EXPECT_NE(std::get<std::string>(joined).find("SINCE '10 20' is not a number"),
+              std::string::npos);
+    EXPECT_TRUE(std::holds_alternative<std::string>(parse_files_words(Words{"1", "2", "3"})));
+}
+
 }  // namespace
 }  // namespace fg
