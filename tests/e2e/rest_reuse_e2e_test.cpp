@@ -3,10 +3,13 @@
 //   - pointed and still, the daemon sends one kd and then captures cycle after cycle
 //     without sending it again; after a move (a new target, then the old one again)
 //     it stops the gimbal once at each;
-//   - with reuse_rest = false every cycle sends its kd (DESIGN.md 2.4 as written).
+//   - with reuse_rest = false every cycle sends its kd (DESIGN.md 2.4 as written);
+//   - a still line up to rest_line_max_age_ms old starts the next cycle at once, so
+//     cycles come closer together than the lines; with 0 each waits for a line.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -34,8 +37,9 @@ class RestReuseE2E : public TowerTest {
     }
 
     // One small sim camera, pointed at 118 from the start, cycles back to back.
-    void start_daemon(bool reuse_rest) {
+    void start_daemon(bool reuse_rest, int rest_line_max_age_ms = 100) {
         TowerConfig& c = tower_.config();
+        c.set("motion", "rest_line_max_age_ms", static_cast<long long>(rest_line_max_age_ms));
         c.remove_section("sim").remove("mqtt", "reconnect_max_s");
         c.set("serial", "device", tty().string()).set("capture", "trigger_spacing_ms", 0LL);
         c.set("capture", "control_code", 1LL).set("capture", "target_heading", 118LL);
@@ -58,6 +62,21 @@ class RestReuseE2E : public TowerTest {
                 },
                 timeout)
             .has_value();
+    }
+
+    // The median time between consecutive CamEvents' capture times at `tenths`, in ms
+    // (a median: a line handled late under load makes one short gap, not many).
+    long long median_gap_at(int tenths) const {
+        std::vector<long long> times, gaps;
+        for (const auto& e : events(probe_))
+            if (e.value("heading", -1) == tenths)
+                times.push_back(e.at("timestamp").get<long long>());
+        std::sort(times.begin(), times.end());
+        for (std::size_t i = 1; i < times.size(); ++i)
+            gaps.push_back(times[i] - times[i - 1]);
+        if (gaps.empty()) return -1;
+        std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+        return gaps[gaps.size() / 2];
     }
 
     void point(double heading) {
@@ -121,6 +140,22 @@ TEST_F(RestReuseE2E, WithReuseRestOffEveryCycleSendsItsKd) {
     const auto cmds = sim_commands();
     EXPECT_GE(std::count(cmds.begin(), cmds.end(), "kd118"), 8) << logs();
     EXPECT_EQ(std::count(cmds.begin(), cmds.end(), "kd118"), static_cast<long>(cmds.size()));
+}
+
+// The simulator sends a line every 50 ms; a 64 x 48 frame is saved in a few ms.
+TEST_F(RestReuseE2E, AYoungStillLineStartsTheNextCycleAtOnceWhereTheLineRuleWaitsForALine) {
+    start_sim();
+    start_daemon(true);
+    ASSERT_TRUE(wait_events_at(1180, 12, 30s)) << logs();
+    const long long young = median_gap_at(1180);
+    EXPECT_GE(young, 0);
+    EXPECT_LT(young, 25) << "cycles still wait for the lines\n" << logs();
+    tower_.stop();
+
+    probe_.clear();
+    start_daemon(true, 0);
+    ASSERT_TRUE(wait_events_at(1180, 12, 30s)) << logs();
+    EXPECT_GE(median_gap_at(1180), 40) << "cycles did not wait for their lines\n" << logs();
 }
 
 }  // namespace
