@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
+#include "tools/soak/descriptor_census.hpp"
 #include "tools/soak/fault_schedule.hpp"
 #include "tools/soak/flat_fit.hpp"
 #include "tools/soak/reconcile.hpp"
@@ -149,6 +151,65 @@ TEST(FlatFit, TheWarmUpIsNotJudgedAndAShortLifetimeIsNotJudgedAtAll) {
     const auto short_life = judge_flat(line(5.0, 0.0, 40), FlatRule{30.0, 20, 1.0, 3.0});
     EXPECT_FALSE(short_life.judged);
     EXPECT_TRUE(short_life.flat);
+}
+
+// The CI soak's failing shape: 26 descriptors throughout, a few samples late in the
+// window catching frames' temporary files and folders open during a slow fsync.
+std::vector<Sample> descriptors_with_late_transients() {
+    std::vector<Sample> s;
+    for (int i = 0; i < 31; ++i)
+        s.push_back({static_cast<double>(i), 26.0});
+    for (const int i : {24, 26, 27, 29, 30})
+        s[static_cast<std::size_t>(i)].value = 30.0;
+    return s;
+}
+
+TEST(FlatFit, TheFloorEnvelopeIsTheSmallestValueOfTheWindowUpToEachSample) {
+    const std::vector<Sample> s{{0, 5}, {1, 3}, {2, 9}, {3, 8}, {4, 7}, {5, 6}};
+    const auto e = floor_envelope(s, 2.0);
+    ASSERT_EQ(e.size(), s.size());
+    const std::vector<double> expected{5, 3, 3, 3, 7, 6};
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        EXPECT_EQ(e[i].t_s, s[i].t_s);
+        EXPECT_EQ(e[i].value, expected[i]) << "at " << i;
+    }
+}
+
+TEST(FlatFit, DescriptorsOpenForAMomentAreNotALeakOnTheirFloor) {
+    const auto s = descriptors_with_late_transients();
+    const FlatRule raw{15.0, 15, 3.0, 3.0};
+    EXPECT_FALSE(judge_flat(s, raw).flat) << "the raw line reads the moments as a rise";
+    auto on_floor = raw;
+    on_floor.envelope_s = 5.0;
+    const auto v = judge_flat(s, on_floor);
+    EXPECT_TRUE(v.judged);
+    EXPECT_TRUE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
+}
+
+TEST(FlatFit, ALeakRaisesTheFloorAndIsRisingOnIt) {
+    auto s = descriptors_with_late_transients();
+    for (auto& sample : s)
+        sample.value += std::floor(sample.t_s / 3.0);  // one every 3 s
+    const FlatRule on_floor{15.0, 15, 3.0, 3.0, 5.0};
+    const auto v = judge_flat(s, on_floor);
+    EXPECT_TRUE(v.judged);
+    EXPECT_FALSE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
+}
+
+TEST(DescriptorCensus, ALinkTargetIsItsKindWithoutTheInode) {
+    EXPECT_EQ(descriptor_kind("socket:[2407110]"), "socket");
+    EXPECT_EQ(descriptor_kind("pipe:[9]"), "pipe");
+    EXPECT_EQ(descriptor_kind("anon_inode:[eventfd]"), "anon_inode:[eventfd]");
+    EXPECT_EQ(descriptor_kind("/disk/images/.firegimbal.lock"), "/disk/images/.firegimbal.lock");
+}
+
+TEST(DescriptorCensus, TheDescriptorsBeyondTheBaseAreCountedByKind) {
+    const std::vector<std::string> base{"socket", "/dev/null", "pipe"};
+    EXPECT_EQ(descriptors_beyond(
+                  base, {"pipe", "socket", "socket", "/dev/null", "socket", "/disk/a.jxl.tmp"}),
+              "/disk/a.jxl.tmp, socket x2");
+    EXPECT_EQ(descriptors_beyond(base, base), "");
+    EXPECT_EQ(descriptors_beyond(base, {"socket"}), "") << "fewer is nothing beyond";
 }
 
 json healthy_status() {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <iterator>
 
 namespace fg::soak {
 
@@ -34,10 +36,30 @@ std::optional<LineFit> fit_line(const std::vector<Sample>& samples) {
     return f;
 }
 
+std::vector<Sample> floor_envelope(const std::vector<Sample>& samples, double window_s) {
+    std::vector<Sample> out;
+    out.reserve(samples.size());
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        while (samples[first].t_s < samples[i].t_s - window_s)
+            ++first;
+        const auto lowest =
+            std::min_element(samples.begin() + static_cast<std::ptrdiff_t>(first),
+                             samples.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                             [](const Sample& a, const Sample& b) { return a.value < b.value; });
+        out.push_back({samples[i].t_s, lowest->value});
+    }
+    return out;
+}
+
 FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule) {
     FlatVerdict v;
+    // The envelope is taken over the whole lifetime, so the first judged sample has its
+    // window of warm-up samples behind it.
+    const auto series =
+        rule.envelope_s > 0.0 ? floor_envelope(lifetime, rule.envelope_s) : lifetime;
     std::vector<Sample> judged;
-    std::copy_if(lifetime.begin(), lifetime.end(), std::back_inserter(judged),
+    std::copy_if(series.begin(), series.end(), std::back_inserter(judged),
                  [&](const Sample& s) { return s.t_s >= rule.warmup_s; });
     if (judged.size() < rule.min_samples) return v;
     const auto fit = fit_line(judged);

@@ -22,7 +22,10 @@ struct Lifetime {
     std::size_t samples = 0;
     double rss_first_mib = 0.0, rss_last_mib = 0.0;
     int fds_first = 0, fds_last = 0;
-    FlatVerdict rss;  ///< in MiB
+    int fds_most = 0;  ///< the most descriptors of one sample, at fds_most_at_s
+    double fds_most_at_s = 0.0;
+    std::string fds_beyond_judging;  ///< what that sample had beyond the first judged one
+    FlatVerdict rss;                 ///< in MiB
     FlatVerdict fds;
     std::uint64_t cycles = 0;  ///< the last Status's cycles_completed
     std::uint64_t frames_saved = 0;

@@ -13,13 +13,6 @@ using namespace std::chrono_literals;
 using std::chrono::milliseconds;
 namespace fs = std::filesystem;
 
-namespace {
-
-const FlatRule kRssRule{15.0, 15, 4.0, 3.0};  // MiB
-const FlatRule kFdRule{15.0, 15, 3.0, 3.0};
-
-}  // namespace
-
 std::vector<std::string> camera_names(int n) {
     static const std::vector<std::string> names{"RGB",  "NIR",  "ACR",  "CAM4",
                                                 "CAM5", "CAM6", "CAM7", "CAM8"};
@@ -208,13 +201,16 @@ SoakReport SoakRun::report() {
         "RSS and open descriptors: a least-squares line through each daemon lifetime's "
         "once-a-second samples after its first 15 s (at least 15 samples); its rise over "
         "that window must not exceed max(4 MiB, 3 x the residuals' standard deviation)";
-    r.fd_rule = "for RSS, max(3, 3 x the residuals' standard deviation) for descriptors.";
+    r.fd_rule =
+        "for RSS; for descriptors the line goes through each sample's floor (the smallest "
+        "count of the 5 s up to it: a descriptor open for a moment is not a leak) and its "
+        "rise must not exceed max(3, 3 x the residuals' standard deviation).";
     r.faults = faults_;
     for (const auto kind : opt_.schedule.kinds)
         if (std::none_of(faults_.begin(), faults_.end(),
                          [kind](const FaultRecord& f) { return f.kind == kind; }))
             r.not_injected.emplace_back(fault_name(kind));
-    r.lifetimes = parts_->tower.lifetimes(kRssRule, kFdRule);
+    r.lifetimes = parts_->tower.lifetimes();
     r.loop_lag_max_ms = loop_lag_max_ms_;
     r.failures = failures_;
     std::uint64_t drops = 0;
@@ -224,8 +220,11 @@ SoakReport SoakRun::report() {
             r.failures.push_back("RSS rises in the lifetime from " + std::to_string(l.start_s) +
                                  " s");
         if (!l.fds.flat)
-            r.failures.push_back("open descriptors rise in the lifetime from " +
-                                 std::to_string(l.start_s) + " s");
+            r.failures.push_back(
+                "open descriptors rise in the lifetime from " + std::to_string(l.start_s) +
+                " s (most: " + std::to_string(l.fds_most) + " at " +
+                std::to_string(l.fds_most_at_s) + " s of it, beyond the first judged sample: " +
+                (l.fds_beyond_judging.empty() ? "none" : l.fds_beyond_judging) + ")");
     }
     const auto& ledger = parts_->ledger;
     for (const auto& id : ledger.ids())  // <tower>/<camera>/<ms>.jxl

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tools/soak/descriptor_census.hpp"
+
 namespace fg::soak {
 
 namespace fs = std::filesystem;
@@ -23,16 +25,18 @@ std::optional<double> rss_mib(int pid) {
     return proc_status_mib("/proc/" + std::to_string(pid) + "/status", "VmRSS:");
 }
 
-std::optional<int> open_fds(int pid) {
+std::optional<std::vector<std::string>> open_fds(int pid) {
     std::error_code ec;
     fs::directory_iterator it("/proc/" + std::to_string(pid) + "/fd", ec);
     if (ec) return std::nullopt;
-    int n = 0;
+    std::vector<std::string> kinds;
     for (; it != fs::directory_iterator(); it.increment(ec)) {
         if (ec) return std::nullopt;
-        ++n;
+        std::error_code link_ec;
+        const auto target = fs::read_symlink(it->path(), link_ec);
+        kinds.push_back(link_ec ? "(closed while read)" : descriptor_kind(target.string()));
     }
-    return n;
+    return kinds;
 }
 
 SoakTower::SoakTower(fs::path dir, std::string ini) : dir_(std::move(dir)), ini_(std::move(ini)) {}
@@ -73,7 +77,15 @@ void SoakTower::sample(double t_s, bool baseline_moved) {
     const double t = t_s - life.summary.start_s;
     if (t < 1.0) return;  // still exec'ing and loading: not the daemon's own memory yet
     life.rss_mib.push_back({t, *rss});
-    life.fds.push_back({t, static_cast<double>(*fds)});
+    const auto count = static_cast<double>(fds->size());
+    if (t >= kFdRule.warmup_s) {  // only the judged window's descriptors name a rise
+        if (life.fds_at_judging.empty()) life.fds_at_judging = *fds;
+        if (fds->size() > life.fds_at_most.size()) {
+            life.fds_at_most = *fds;
+            life.fds_most_at_s = t;
+        }
+    }
+    life.fds.push_back({t, count});
     life.summary.end_s = t_s;
 }
 
@@ -89,8 +101,7 @@ void SoakTower::on_status(const nlohmann::json& status) {
     s.journal_records_skipped = c->value("journal_records_skipped", s.journal_records_skipped);
 }
 
-std::vector<Lifetime> SoakTower::lifetimes(const FlatRule& rss_rule,
-                                           const FlatRule& fd_rule) const {
+std::vector<Lifetime> SoakTower::lifetimes() const {
     std::vector<Lifetime> out;
     for (const auto& life : lives_) {
         Lifetime l = life.summary;
@@ -101,8 +112,11 @@ std::vector<Lifetime> SoakTower::lifetimes(const FlatRule& rss_rule,
             l.fds_first = static_cast<int>(life.fds.front().value);
             l.fds_last = static_cast<int>(life.fds.back().value);
         }
-        l.rss = judge_flat(life.rss_mib, rss_rule);
-        l.fds = judge_flat(life.fds, fd_rule);
+        l.rss = judge_flat(life.rss_mib, kRssRule);
+        l.fds = judge_flat(life.fds, kFdRule);
+        l.fds_most = static_cast<int>(life.fds_at_most.size());
+        l.fds_most_at_s = life.fds_most_at_s;
+        l.fds_beyond_judging = descriptors_beyond(life.fds_at_judging, life.fds_at_most);
         if (l.end.empty()) l.end = "running";
         out.push_back(std::move(l));
     }

@@ -19,6 +19,11 @@
 
 namespace fg::soak {
 
+/// The rules a lifetime is judged by (docs/reliability.md, "Soak"): RSS in MiB on its
+/// samples, descriptors on their 5-s floor (flat_fit.hpp).
+inline constexpr FlatRule kRssRule{15.0, 15, 4.0, 3.0};
+inline constexpr FlatRule kFdRule{15.0, 15, 3.0, 3.0, 5.0};
+
 class SoakTower {
   public:
     /// The INI goes to dir/firegimbal.ini, the daemon's output to dir/firegimbal.log.
@@ -39,8 +44,8 @@ class SoakTower {
     void sample(double t_s, bool baseline_moved = false);
     /// A live Status of the current lifetime.
     void on_status(const nlohmann::json& status);
-    /// The lifetimes so far, each judged by the rules.
-    std::vector<Lifetime> lifetimes(const FlatRule& rss_mib, const FlatRule& fds) const;
+    /// The lifetimes so far, each judged by kRssRule and kFdRule.
+    std::vector<Lifetime> lifetimes() const;
     std::filesystem::path log_path() const { return dir_ / "firegimbal.log"; }
     std::filesystem::path config_path() const { return dir_ / "firegimbal.ini"; }
 
@@ -48,6 +53,10 @@ class SoakTower {
     struct Life {
         Lifetime summary;
         std::vector<Sample> rss_mib, fds;
+        // What the descriptors were at the first judged sample and at the most judged, so a
+        // rise can be named (descriptor_census.hpp).
+        std::vector<std::string> fds_at_judging, fds_at_most;
+        double fds_most_at_s = 0.0;
     };
     std::filesystem::path dir_;
     std::string ini_;
@@ -61,7 +70,8 @@ class SoakTower {
 std::optional<double> proc_status_mib(const std::string& status_path, std::string_view field);
 /// VmRSS of `pid` in MiB from /proc; nullopt when it cannot be read.
 std::optional<double> rss_mib(int pid);
-/// Entries of /proc/<pid>/fd; nullopt when it cannot be read.
-std::optional<int> open_fds(int pid);
+/// The link targets of /proc/<pid>/fd by descriptor_kind (one per open descriptor);
+/// nullopt when it cannot be read.
+std::optional<std::vector<std::string>> open_fds(int pid);
 
 }  // namespace fg::soak
