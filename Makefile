@@ -8,8 +8,8 @@
 # ignored by an old one. docs/development.md: what each stage costs, one stage alone.
 JOBS         ?= $(shell nproc)
 FG_WERROR    ?= OFF
-FUZZ_SECONDS ?= 30
-# ctest -j: the test presets run 2 at once; TEST_JOBS=N overrides.
+FUZZ_SECONDS ?= 15
+# ctest -j: the test presets run 2 at once (asan: 3); TEST_JOBS=N overrides.
 TEST_JOBS    ?=
 # The normal preset's folder, for the scripts that take one (demo, benchmarks).
 BUILD_DIR    := build

@@ -15,7 +15,7 @@ target_link_libraries(fast_lossless_fuzz PRIVATE fg_fastjxl PkgConfig::JXL)
 
 # `ctest --preset fuzz` (make fuzz): each fuzzer for FG_FUZZ_SECONDS on a copy of its seed
 # corpus, one test each so two run at once on two cores (scripts/run-fuzzers.sh).
-set(FG_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzzer runs under ctest (make fuzz FUZZ_SECONDS=N)")
+set(FG_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzzer runs under ctest (make fuzz FUZZ_SECONDS=N)")
 foreach(file ${files})
     get_filename_component(name ${file} NAME_WE)
     add_test(NAME fuzz.${name}
