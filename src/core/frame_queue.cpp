@@ -33,16 +33,32 @@ std::optional<Frame> FrameQueue::pop_next() {
     auto it = start;
     for (std::size_t seen = 0; seen < queues_.size(); ++seen) {
         if (it == queues_.end()) it = queues_.begin();
-        if (!it->second.empty()) {
+        if (ready(it->first, it->second)) {
             Frame frame = std::move(it->second.front());
             it->second.pop_front();
             --total_;
             last_served_ = it->first;
+            in_progress_.insert(it->first);
             return frame;
         }
         ++it;
     }
-    return std::nullopt;  // unreachable: total_ counts a frame in some queue
+    return std::nullopt;  // every camera with frames has one in progress
+}
+
+void FrameQueue::finished(const std::string& camera) {
+    in_progress_.erase(camera);
+}
+
+bool FrameQueue::ready(const std::string& camera, const std::deque<Frame>& queued) const {
+    return !queued.empty() && !in_progress_.contains(camera);
+}
+
+bool FrameQueue::has_ready() const {
+    for (const auto& [camera, q] : queues_) {
+        if (ready(camera, q)) return true;
+    }
+    return false;
 }
 
 std::size_t FrameQueue::clear() {

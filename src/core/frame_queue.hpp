@@ -6,8 +6,12 @@
 // only loses its own frames. pop_next() serves the cameras in turn (the camera after the one
 // served last that has a frame), so one busy camera cannot starve the others.
 //
-// Several frames of one camera may be in progress at once: the encoder pool saves them in
-// the order they were taken (core/commit_order.hpp).
+// One frame per camera at a time: pop_next() skips a camera whose last frame is still being
+// encoded and saved (until finished(camera)). A camera's files are then renamed into place
+// and announced in the order of their names, which the start-up reconcile relies on (it
+// announces only files newer than the newest announced one, core/unannounced_files.hpp):
+// two workers finishing one camera's frames out of order, and a crash between the two
+// CamEvents, would leave the older file announced never.
 //
 // Pure logic, no locks: the encoder pool guards it with its mutex. Not thread-safe.
 
@@ -16,6 +20,7 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "core/frame.hpp"
@@ -29,10 +34,13 @@ class FrameQueue {
 
     /// Appends to the frame's camera queue; returns the frame dropped to make room, if any.
     std::optional<Frame> push(Frame frame);
-    /// The next frame in round-robin order across the cameras; nullopt when none is queued.
+    /// The next frame in round-robin order across the cameras with no frame in progress;
+    /// nullopt when there is none. The frame's camera is in progress until finished().
     std::optional<Frame> pop_next();
+    /// The camera's frame from pop_next() is saved (or failed): its next one may be taken.
+    void finished(const std::string& camera);
     /// pop_next() would return a frame.
-    bool has_ready() const { return total_ > 0; }
+    bool has_ready() const;
     /// Drops every queued frame (shutdown); returns how many there were. Not counted as dropped.
     std::size_t clear();
 
@@ -45,11 +53,15 @@ class FrameQueue {
     std::map<std::string, std::size_t> depths() const;
 
   private:
+    /// The camera has a frame queued and none in progress: pop_next() may take it.
+    bool ready(const std::string& camera, const std::deque<Frame>& queued) const;
+
     std::size_t depth_;
     std::size_t total_ = 0;
     std::uint64_t dropped_ = 0;
     std::map<std::string, std::deque<Frame>> queues_;
     std::optional<std::string> last_served_;
+    std::set<std::string> in_progress_;
 };
 
 }  // namespace fg

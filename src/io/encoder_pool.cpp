@@ -17,7 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/commit_order.hpp"
 #include "core/frame_queue.hpp"
 #include "io/atomic_writer.hpp"
 #include "io/thread_name.hpp"
@@ -81,24 +80,9 @@ struct EncoderPool::Impl {
           queue(static_cast<std::size_t>(settings.queue_depth)),
           jxl(settings.jxl) {}
 
-    /// A frame taken off the queue and its place in its camera's commit order.
-    struct Job {
-        Frame frame;
-        CommitOrder::Ticket ticket = 0;
-    };
-    /// What a worker made of a frame before its turn: the bytes to write, or why none.
-    struct Encoded {
-        std::span<const std::uint8_t> bytes;
-        std::string error;
-    };
-
-    std::optional<Job> next_job();
+    std::optional<Frame> next_frame();
     void run_worker(JxlFrameEncoder& encoder);
-    Encoded encode(const Frame& frame, JxlFrameEncoder& encoder,
-                   std::vector<std::uint8_t>& encoded);
-    void commit(const Frame& frame, const Encoded& encoded);
-    void wait_for_turn(const Job& job);
-    void end_turn(const Job& job);
+    void process(const Frame& frame, JxlFrameEncoder& encoder, std::vector<std::uint8_t>& encoded);
     void write(const Frame& frame, std::span<const std::uint8_t> bytes);
     void fail(const std::string& camera, const std::string& error);
 
@@ -108,12 +92,10 @@ struct EncoderPool::Impl {
     std::vector<std::unique_ptr<JxlFrameEncoder>> encoders;  // one per worker
 
     mutable std::mutex mu;
-    std::condition_variable cv;       // a frame queued, or closed
-    std::condition_variable turn_cv;  // a camera's commit turn moved on
-    FrameQueue queue;                 // guarded by mu
-    CommitOrder order;                // guarded by mu
-    bool closed = false;              // guarded by mu
-    JxlSettings jxl;                  // guarded by mu: settings.jxl, or what set_jxl made it
+    std::condition_variable cv;
+    FrameQueue queue;     // guarded by mu
+    bool closed = false;  // guarded by mu
+    JxlSettings jxl;      // guarded by mu: settings.jxl, or what set_jxl made it
     std::atomic<std::uint64_t> saved{0};
     std::atomic<std::uint64_t> failed{0};
 
@@ -121,69 +103,47 @@ struct EncoderPool::Impl {
     std::vector<std::jthread> workers;
 };
 
-std::optional<EncoderPool::Impl::Job> EncoderPool::Impl::next_job() {
+std::optional<Frame> EncoderPool::Impl::next_frame() {
     std::unique_lock lock(mu);
     cv.wait(lock, [this] { return closed || queue.has_ready(); });
     if (closed) return std::nullopt;
-    std::optional<Frame> frame = queue.pop_next();
-    const CommitOrder::Ticket ticket = order.take(frame->camera);
-    return Job{std::move(*frame), ticket};
+    return queue.pop_next();
 }
 
-// Encode at once, commit in turn: the expensive part runs in parallel, even for one camera;
-// the write and the announcement keep the camera's order (core/commit_order.hpp). Every
-// job ends its turn, failed or not, so the camera's next frame is never held by it.
 void EncoderPool::Impl::run_worker(JxlFrameEncoder& encoder) {
     std::vector<std::uint8_t> encoded;  // the codestream, its memory reused frame after frame
-    while (std::optional<Job> job = next_job()) {
-        Encoded made;
+    while (std::optional<Frame> frame = next_frame()) {
         try {
-            made = encode(job->frame, encoder, encoded);
+            process(*frame, encoder, encoded);
         } catch (const std::exception& e) {
             // Only a handler or an allocation can throw here; the worker must survive it.
-            made.error = std::string("encoder worker: ") + e.what();
+            fail(frame->camera, std::string("encoder worker: ") + e.what());
         }
-        wait_for_turn(*job);
-        try {
-            commit(job->frame, made);
-        } catch (const std::exception& e) {
-            fail(job->frame.camera, std::string("encoder worker: ") + e.what());
+        // After on_saved: the camera's next file is renamed (and announced) after this one.
+        {
+            std::lock_guard lock(mu);
+            queue.finished(frame->camera);
         }
-        end_turn(*job);
+        cv.notify_all();  // a worker may be waiting for this camera's next frame
     }
 }
 
-EncoderPool::Impl::Encoded EncoderPool::Impl::encode(const Frame& frame, JxlFrameEncoder& encoder,
-                                                     std::vector<std::uint8_t>& encoded) {
+void EncoderPool::Impl::process(const Frame& frame, JxlFrameEncoder& encoder,
+                                std::vector<std::uint8_t>& encoded) {
     if (handlers.on_started) handlers.on_started(frame);
-    if (std::string err = check_camera_name(frame.camera); !err.empty()) return {{}, err};
-    if (!demo_bytes.empty()) return {demo_bytes, {}};
+    if (std::string err = check_camera_name(frame.camera); !err.empty()) {
+        return fail(frame.camera, err);
+    }
+    if (!demo_bytes.empty()) return write(frame, demo_bytes);
     JxlSettings current;
     {
         std::lock_guard lock(mu);  // set_jxl may change it from the control thread
         current = jxl;
     }
-    if (std::string err = encoder.encode(frame, current, encoded); !err.empty()) return {{}, err};
-    return {encoded, {}};
-}
-
-void EncoderPool::Impl::commit(const Frame& frame, const Encoded& encoded) {
-    if (!encoded.error.empty()) return fail(frame.camera, encoded.error);
-    write(frame, encoded.bytes);
-}
-
-void EncoderPool::Impl::wait_for_turn(const Job& job) {
-    std::unique_lock lock(mu);
-    // No `closed` here: the earlier tickets are frames other workers are finishing.
-    turn_cv.wait(lock, [&] { return order.is_turn(job.frame.camera, job.ticket); });
-}
-
-void EncoderPool::Impl::end_turn(const Job& job) {
-    {
-        std::lock_guard lock(mu);
-        order.done(job.frame.camera, job.ticket);
+    if (std::string err = encoder.encode(frame, current, encoded); !err.empty()) {
+        return fail(frame.camera, err);
     }
-    turn_cv.notify_all();  // the camera's next frame may be waiting to commit
+    write(frame, encoded);
 }
 
 void EncoderPool::Impl::write(const Frame& frame, std::span<const std::uint8_t> bytes) {

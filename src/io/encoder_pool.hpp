@@ -4,9 +4,7 @@
 // counted). A worker encodes, writes <root>/<CAMERA>/<unix_ms>.jxl atomically
 // (temp, fsync, rename, fsync dir) and only then reports the file.
 // Workers take frames round robin across cameras (core/frame_queue.hpp), so a
-// busy camera cannot starve the others. Two workers may encode one camera's frames
-// at once; each camera's frames are written and reported in the order they were
-// taken (core/commit_order.hpp). If <unix_ms>.jxl already exists the
+// busy camera cannot starve the others. If <unix_ms>.jxl already exists the
 // worker tries <unix_ms + 1>, +2, ... (never overwriting); SavedFrame carries
 // the name actually used.
 //

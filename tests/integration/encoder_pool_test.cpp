@@ -40,19 +40,12 @@ std::string label(const std::string& camera, UnixMs ms) {
 /// Everything the pool reports, recorded from worker threads; tests wait on it.
 class Recorder {
   public:
-    /// Runs on a worker thread. Holds every worker until open() (the gate starts closed),
-    /// or only the frame hold_only() names.
+    /// Runs on a worker thread. Holds every worker until open() (the gate starts closed).
     void started(const Frame& f) {
         std::unique_lock lock(mu_);
-        const std::string name = label(f.camera, f.tag.unix_ms);
-        started_.push_back(name);
+        started_.push_back(label(f.camera, f.tag.unix_ms));
         cv_.notify_all();
-        if (held_only_ && *held_only_ != name) return;
         cv_.wait(lock, [this] { return open_; });
-    }
-    void hold_only(const std::string& frame_label) {
-        std::lock_guard lock(mu_);
-        held_only_ = frame_label;
     }
     /// Runs on a worker thread, after the file is complete: check it is really there.
     void saved(const fs::path& root, const SavedFrame& s) {
@@ -109,7 +102,6 @@ class Recorder {
     std::mutex mu_;
     std::condition_variable cv_;
     bool open_ = false;
-    std::optional<std::string> held_only_;
     bool saved_before_complete_ = false;
     std::vector<std::string> started_;
     std::vector<SavedFrame> saved_;
@@ -251,51 +243,6 @@ TEST_F(EncoderPoolTest, WorkersServeCamerasInTurn) {
     pool->shutdown();
     EXPECT_EQ(rec_.started_labels(),
               (std::vector<std::string>{"ACR1", "NIR1", "RGB1", "ACR2", "ACR3", "ACR4"}));
-}
-
-// The RGB frame costs three Mono8 frames: one worker per camera would let the RGB camera
-// set the pace of the pool. Here RGB1 is held in its encode; RGB2 must start beside it.
-TEST_F(EncoderPoolTest, TwoWorkersEncodeOneCamerasFramesAtOnceAndSaveThemInOrder) {
-    rec_.hold_only("RGB1");
-    auto pool = make_pool(2, 10, true);
-    pool->submit(make_frame("RGB", 1));
-    ASSERT_TRUE(rec_.wait_started(1));
-    pool->submit(make_frame("RGB", 2));
-    ASSERT_TRUE(rec_.wait_started(2)) << "RGB2 waited for RGB1 to finish";
-    EXPECT_TRUE(rec_.saved_frames().empty()) << "RGB2 saved before RGB1, still held";
-    rec_.open();
-    ASSERT_TRUE(rec_.wait_saved(2));
-    const auto saved = rec_.saved_frames();
-    EXPECT_EQ(saved[0].relative_path, "RGB/1.jxl");
-    EXPECT_EQ(saved[1].relative_path, "RGB/2.jxl");
-}
-
-/// A frame of `width` x 64 of noise: encode time grows with the width.
-Frame noise_frame(const std::string& camera, UnixMs ms, std::uint32_t width) {
-    Frame f = make_frame(camera, ms);
-    f.width = width;
-    f.height = 64;
-    f.pixels.resize(std::size_t{width} * f.height);
-    std::uint32_t x = static_cast<std::uint32_t>(ms) * 2654435761u;
-    for (std::size_t i = 0; i < f.pixels.size(); ++i) {
-        x ^= x << 13, x ^= x >> 17, x ^= x << 5;
-        f.pixels[i] = static_cast<std::uint8_t>(x);
-    }
-    return f;
-}
-
-// A large frame then a tiny one, again and again, on two workers: the tiny one is encoded
-// first nearly every time. Each is still saved and reported in the order it came.
-TEST_F(EncoderPoolTest, OneCamerasFramesAreSavedInTheirOrderWhateverTheirEncodeTime) {
-    constexpr int kFrames = 40;
-    auto pool = make_pool(2, kFrames, false);
-    for (int i = 1; i <= kFrames; ++i)
-        pool->submit(noise_frame("NIR", i, i % 2 ? 2048 : 8));
-    ASSERT_TRUE(rec_.wait_saved(kFrames));
-    const auto saved = rec_.saved_frames();
-    for (int i = 0; i < kFrames; ++i)
-        EXPECT_EQ(saved[static_cast<std::size_t>(i)].unix_ms, i + 1) << "report " << i;
-    EXPECT_TRUE(rec_.failures().empty());
 }
 
 TEST_F(EncoderPoolTest, CloseFinishesTheFrameInProgressAndDiscardsTheQueue) {

@@ -28,6 +28,7 @@ std::vector<std::string> drain(FrameQueue& q) {
     std::vector<std::string> out;
     while (auto f = q.pop_next()) {
         out.push_back(label(*f));
+        q.finished(f->camera);  // as one worker saving each frame before taking the next
     }
     return out;
 }
@@ -91,12 +92,31 @@ TEST(FrameQueue, TurnContinuesAfterTheCameraServedLast) {
     FrameQueue q(10);
     q.push(make_frame("ACR", 1));
     ASSERT_EQ(label(*q.pop_next()), "ACR1");
+    q.finished("ACR");
     // ACR was served last, so a busy ACR waits for NIR and RGB even though it queued first.
     q.push(make_frame("ACR", 2));
     q.push(make_frame("ACR", 3));
     q.push(make_frame("RGB", 1));
     q.push(make_frame("NIR", 1));
     EXPECT_EQ(drain(q), (std::vector<std::string>{"NIR1", "RGB1", "ACR2", "ACR3"}));
+}
+
+// Two workers never hold two frames of one camera: its files are saved, and announced,
+// in the order of their names (the start-up reconcile relies on it).
+TEST(FrameQueue, ACamerasNextFrameWaitsUntilItsFrameInProgressIsFinished) {
+    FrameQueue q(10);
+    q.push(make_frame("RGB", 1));
+    q.push(make_frame("RGB", 2));
+    q.push(make_frame("NIR", 1));
+    ASSERT_EQ(label(*q.pop_next()), "NIR1");
+    ASSERT_EQ(label(*q.pop_next()), "RGB1");
+    EXPECT_FALSE(q.has_ready()) << "RGB2 must wait for RGB1, NIR has nothing queued";
+    EXPECT_FALSE(q.pop_next().has_value());
+    q.finished("NIR");
+    EXPECT_FALSE(q.has_ready());
+    q.finished("RGB");
+    ASSERT_TRUE(q.has_ready());
+    EXPECT_EQ(label(*q.pop_next()), "RGB2");
 }
 
 TEST(FrameQueue, ClearDiscardsEverythingWithoutCountingDrops) {
