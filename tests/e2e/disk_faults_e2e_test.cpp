@@ -122,8 +122,12 @@ TEST_F(DiskFaults, ADeletedRootIsRecreatedWithItsJournalAndLockAndNothingSavedAf
     ASSERT_TRUE(tower_.log_shows("was deleted or replaced while running")) << tower_.log();
     ASSERT_TRUE(wait_until([&] { return saved() >= 2; }, 30s)) << "no image after the deletion\n"
                                                                << tower_.log();
-    EXPECT_TRUE(fs::exists(root() / ".outbox" / "outbox.journal")) << tower_.log();
-    EXPECT_TRUE(fs::exists(root() / ".firegimbal.lock")) << tower_.log();
+    // The log line comes first and the journal and lock follow it: wait for them (a CI
+    // run looked in between, with the images of the cycles before the line already there).
+    EXPECT_TRUE(wait_until([&] { return fs::exists(root() / ".outbox" / "outbox.journal"); }, 10s))
+        << tower_.log();
+    EXPECT_TRUE(wait_until([&] { return fs::exists(root() / ".firegimbal.lock"); }, 10s))
+        << tower_.log();
 
     // The lock taken again: a second daemon on the same root is still refused.
     TowerUnderTest second(dir_.path() / "second");
