@@ -164,34 +164,52 @@ std::vector<Sample> descriptors_with_late_transients() {
     return s;
 }
 
-TEST(FlatFit, TheFloorEnvelopeIsTheSmallestValueOfTheWindowUpToEachSample) {
+TEST(FlatFit, TheEnvelopesAreTheSmallestAndLargestValueOfTheWindowUpToEachSample) {
     const std::vector<Sample> s{{0, 5}, {1, 3}, {2, 9}, {3, 8}, {4, 7}, {5, 6}};
-    const auto e = floor_envelope(s, 2.0);
-    ASSERT_EQ(e.size(), s.size());
-    const std::vector<double> expected{5, 3, 3, 3, 7, 6};
-    for (std::size_t i = 0; i < e.size(); ++i) {
-        EXPECT_EQ(e[i].t_s, s[i].t_s);
-        EXPECT_EQ(e[i].value, expected[i]) << "at " << i;
+    const auto floor = envelope(s, 2.0, Envelope::Floor);
+    const auto ceiling = envelope(s, 2.0, Envelope::Ceiling);
+    ASSERT_EQ(floor.size(), s.size());
+    ASSERT_EQ(ceiling.size(), s.size());
+    const std::vector<double> lowest{5, 3, 3, 3, 7, 6};
+    const std::vector<double> highest{5, 5, 9, 9, 9, 8};
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_EQ(floor[i].t_s, s[i].t_s);
+        EXPECT_EQ(floor[i].value, lowest[i]) << "at " << i;
+        EXPECT_EQ(ceiling[i].value, highest[i]) << "at " << i;
     }
 }
 
-TEST(FlatFit, DescriptorsOpenForAMomentAreNotALeakOnTheirFloor) {
+TEST(FlatFit, DescriptorsOpenForAMomentAreNotALeakOnTheirEnvelopes) {
     const auto s = descriptors_with_late_transients();
     const FlatRule raw{15.0, 15, 3.0, 3.0};
     EXPECT_FALSE(judge_flat(s, raw).flat) << "the raw line reads the moments as a rise";
-    auto on_floor = raw;
-    on_floor.envelope_s = 5.0;
-    const auto v = judge_flat(s, on_floor);
+    auto on_envelopes = raw;
+    on_envelopes.envelope_s = 5.0;
+    const auto v = judge_flat(s, on_envelopes);
     EXPECT_TRUE(v.judged);
     EXPECT_TRUE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
 }
 
-TEST(FlatFit, ALeakRaisesTheFloorAndIsRisingOnIt) {
+// The GigE camera reconnecting early in the judged window: its 4 descriptors closed for a
+// few seconds, then open again. The floor alone reads that as a rise of 4.
+TEST(FlatFit, DescriptorsClosedForAMomentEarlyAreNotALeakEither) {
+    std::vector<Sample> s;
+    for (int i = 0; i < 31; ++i)
+        s.push_back({static_cast<double>(i), i >= 15 && i <= 17 ? 24.0 : 28.0});
+    const FlatRule rule{15.0, 15, 3.0, 3.0, 5.0};
+    EXPECT_FALSE(judge_flat(envelope(s, 5.0, Envelope::Floor), FlatRule{15.0, 15, 3.0, 3.0}).flat)
+        << "the floor alone reads the dip as a rise";
+    const auto v = judge_flat(s, rule);
+    EXPECT_TRUE(v.judged);
+    EXPECT_TRUE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
+}
+
+TEST(FlatFit, ALeakRaisesBothEnvelopesAndIsRising) {
     auto s = descriptors_with_late_transients();
     for (auto& sample : s)
         sample.value += std::floor(sample.t_s / 3.0);  // one every 3 s
-    const FlatRule on_floor{15.0, 15, 3.0, 3.0, 5.0};
-    const auto v = judge_flat(s, on_floor);
+    const FlatRule on_envelopes{15.0, 15, 3.0, 3.0, 5.0};
+    const auto v = judge_flat(s, on_envelopes);
     EXPECT_TRUE(v.judged);
     EXPECT_FALSE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
 }

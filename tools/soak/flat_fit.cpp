@@ -36,28 +36,27 @@ std::optional<LineFit> fit_line(const std::vector<Sample>& samples) {
     return f;
 }
 
-std::vector<Sample> floor_envelope(const std::vector<Sample>& samples, double window_s) {
+std::vector<Sample> envelope(const std::vector<Sample>& samples, double window_s, Envelope kind) {
     std::vector<Sample> out;
     out.reserve(samples.size());
+    const auto by_value = [](const Sample& a, const Sample& b) { return a.value < b.value; };
     std::size_t first = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
         while (samples[first].t_s < samples[i].t_s - window_s)
             ++first;
-        const auto lowest =
-            std::min_element(samples.begin() + static_cast<std::ptrdiff_t>(first),
-                             samples.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                             [](const Sample& a, const Sample& b) { return a.value < b.value; });
-        out.push_back({samples[i].t_s, lowest->value});
+        const auto from = samples.begin() + static_cast<std::ptrdiff_t>(first);
+        const auto to = samples.begin() + static_cast<std::ptrdiff_t>(i) + 1;
+        const auto pick = kind == Envelope::Floor ? std::min_element(from, to, by_value)
+                                                  : std::max_element(from, to, by_value);
+        out.push_back({samples[i].t_s, pick->value});
     }
     return out;
 }
 
-FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule) {
+namespace {
+
+FlatVerdict judge_series(const std::vector<Sample>& series, const FlatRule& rule) {
     FlatVerdict v;
-    // The envelope is taken over the whole lifetime, so the first judged sample has its
-    // window of warm-up samples behind it.
-    const auto series =
-        rule.envelope_s > 0.0 ? floor_envelope(lifetime, rule.envelope_s) : lifetime;
     std::vector<Sample> judged;
     std::copy_if(series.begin(), series.end(), std::back_inserter(judged),
                  [&](const Sample& s) { return s.t_s >= rule.warmup_s; });
@@ -70,6 +69,20 @@ FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule
     v.allowed = std::max(rule.floor, rule.noise_factor * fit->residual_sd);
     v.flat = v.rise <= v.allowed;
     return v;
+}
+
+}  // namespace
+
+FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule) {
+    if (rule.envelope_s <= 0.0) return judge_series(lifetime, rule);
+    // The envelopes are taken over the whole lifetime, so the first judged sample has its
+    // window of warm-up samples behind it. Rising means both rise: the verdict is the one
+    // further inside its allowance.
+    const auto floor_v = judge_series(envelope(lifetime, rule.envelope_s, Envelope::Floor), rule);
+    const auto ceiling_v =
+        judge_series(envelope(lifetime, rule.envelope_s, Envelope::Ceiling), rule);
+    return floor_v.rise - floor_v.allowed <= ceiling_v.rise - ceiling_v.allowed ? floor_v
+                                                                                : ceiling_v;
 }
 
 }  // namespace fg::soak

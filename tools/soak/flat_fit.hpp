@@ -7,12 +7,14 @@
 // max(floor, noise_factor x the residuals' standard deviation): a trend no larger than
 // the noise around it, or than a small absolute floor, is flat. A falling line is flat.
 //
-// Descriptors are judged on their floor: each sample is replaced by the smallest value of
-// the `envelope_s` seconds up to it before the line is fitted. A leaked descriptor stays
-// open, so it raises every later sample and the floor with them; one open for a moment
-// raises single samples only. A few such samples late in a short lifetime tilted a line
-// through the raw samples (a CI soak failed on it: 26 descriptors first and last, "rise"
-// 3.5, with RSS flat, so not the camera's step).
+// Descriptors are judged on their envelopes: each sample is replaced by the smallest
+// (the floor) or the largest (the ceiling) value of the `envelope_s` seconds up to it, a
+// line is fitted through each, and the count rises only if both lines rise. A leaked
+// descriptor stays open, so it lifts the floor and the ceiling at its full slope. One open
+// for a moment lifts the ceiling only. Four closed for a moment (the GigE camera
+// reconnecting) lower the floor only. A few such samples early or late in a short
+// lifetime tilted a line through the raw samples: a CI soak failed on it, with 26
+// descriptors first and last, "rise" 3.5 and RSS flat.
 
 #include <cstddef>
 #include <optional>
@@ -40,7 +42,7 @@ struct FlatRule {
     std::size_t min_samples = 20;  ///< fewer judged samples: too short to judge
     double floor = 0.0;            ///< a rise up to this is flat (bytes, descriptors)
     double noise_factor = 3.0;
-    double envelope_s = 0.0;  ///< > 0: judge the floor over this many seconds, not samples
+    double envelope_s = 0.0;  ///< > 0: judge the envelopes over this many seconds (above)
 };
 
 struct FlatVerdict {
@@ -51,9 +53,11 @@ struct FlatVerdict {
     LineFit fit;
 };
 
-/// Each sample's value replaced by the smallest value of the samples in the `window_s`
-/// seconds up to and including it (samples in time order).
-std::vector<Sample> floor_envelope(const std::vector<Sample>& samples, double window_s);
+enum class Envelope { Floor, Ceiling };
+
+/// Each sample's value replaced by the smallest (Floor) or largest (Ceiling) value of the
+/// samples in the `window_s` seconds up to and including it (samples in time order).
+std::vector<Sample> envelope(const std::vector<Sample>& samples, double window_s, Envelope kind);
 
 FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule);
 

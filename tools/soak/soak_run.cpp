@@ -202,9 +202,10 @@ SoakReport SoakRun::report() {
         "once-a-second samples after its first 15 s (at least 15 samples); its rise over "
         "that window must not exceed max(4 MiB, 3 x the residuals' standard deviation)";
     r.fd_rule =
-        "for RSS; for descriptors the line goes through each sample's floor (the smallest "
-        "count of the 5 s up to it: a descriptor open for a moment is not a leak) and its "
-        "rise must not exceed max(3, 3 x the residuals' standard deviation).";
+        "for RSS; for descriptors one line goes through each sample's floor and one through "
+        "its ceiling (the smallest and largest count of the 5 s up to it: descriptors open or "
+        "closed for a moment are not a leak), and the count rises only when both lines rise "
+        "more than max(3, 3 x their residuals' standard deviation).";
     r.faults = faults_;
     for (const auto kind : opt_.schedule.kinds)
         if (std::none_of(faults_.begin(), faults_.end(),
