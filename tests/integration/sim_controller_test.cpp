@@ -198,7 +198,9 @@ TEST(FiregimbalSim, PrintsTheDevicePathFirstAndExitsZeroOnSigint) {
     const std::string out = test::read_file(log);
     EXPECT_EQ(out.substr(0, out.find('\n')), link.string());
     sim.signal(SIGINT);
-    EXPECT_EQ(sim.wait_exit(kTimeout), 0);
+    // Its log says whether the signal was seen ("signal 2: stopping") and where it stopped:
+    // a TSan run in CI once saw no exit within the timeout.
+    EXPECT_EQ(sim.wait_exit(kTimeout), 0) << test::read_file(log);
     EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
 }
 
