@@ -85,19 +85,21 @@ TEST(ThreadNames, EachEncoderWorkerIsNamedByItsIndex) {
 TEST(ThreadPriority, EncoderWorkersAreBatchThreadsNicerThanTheRestOfTheProcess) {
     test::TempDir dir("fg-thread-priority");
     EncoderPool pool(two_workers_in(dir), {});
-    // A worker names itself first, then lowers itself: wait until both have done both.
-    const auto batch = [](pid_t tid) { return ::sched_getscheduler(tid) == SCHED_BATCH; };
+    // A worker names itself, then takes SCHED_BATCH, then its nice value: wait until both
+    // have done all three (a CI run under ASan looked between the last two).
+    const int own_nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
+    const auto bulk = [own_nice](pid_t tid) {
+        return ::sched_getscheduler(tid) == SCHED_BATCH &&
+               ::getpriority(PRIO_PROCESS, static_cast<id_t>(tid)) == own_nice + kBulkNice;
+    };
     std::vector<pid_t> workers;
-    ASSERT_TRUE(test::wait_until(
+    EXPECT_TRUE(test::wait_until(
         [&] {
             workers = encoder_workers();
-            return workers.size() == 2 && batch(workers[0]) && batch(workers[1]);
+            return workers.size() == 2 && bulk(workers[0]) && bulk(workers[1]);
         },
         10s))
-        << "the workers are not SCHED_BATCH";
-    const int own_nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
-    for (pid_t tid : workers)
-        EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(tid)), own_nice + kBulkNice);
+        << "the workers are not SCHED_BATCH at nice " << own_nice + kBulkNice;
     EXPECT_EQ(::sched_getscheduler(::gettid()), SCHED_OTHER) << "only the workers change";
     pool.shutdown();
 }
