@@ -153,8 +153,8 @@ TEST(FlatFit, TheWarmUpIsNotJudgedAndAShortLifetimeIsNotJudgedAtAll) {
     EXPECT_TRUE(short_life.flat);
 }
 
-// The CI soak's failing shape: 26 descriptors throughout, a few samples late in the
-// window catching frames' temporary files and folders open during a slow fsync.
+// The CI soak's failing shape: 26 descriptors first and last, a few samples late in the
+// window above it (what those descriptors were, the report of then did not say).
 std::vector<Sample> descriptors_with_late_transients() {
     std::vector<Sample> s;
     for (int i = 0; i < 31; ++i)
@@ -190,8 +190,9 @@ TEST(FlatFit, DescriptorsOpenForAMomentAreNotALeakOnTheirEnvelopes) {
     EXPECT_TRUE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
 }
 
-// The GigE camera reconnecting early in the judged window: its 4 descriptors closed for a
-// few seconds, then open again. The floor alone reads that as a rise of 4.
+// Four descriptors closed for a few seconds early in the judged window, then open again
+// (a soak showed such a dip late in a lifetime with no fault injected; 4 is the GigE
+// camera's count). The floor alone reads that as a rise of 4.
 TEST(FlatFit, DescriptorsClosedForAMomentEarlyAreNotALeakEither) {
     std::vector<Sample> s;
     for (int i = 0; i < 31; ++i)

@@ -11,10 +11,10 @@
 // (the floor) or the largest (the ceiling) value of the `envelope_s` seconds up to it, a
 // line is fitted through each, and the count rises only if both lines rise. A leaked
 // descriptor stays open, so it lifts the floor and the ceiling at its full slope. One open
-// for a moment lifts the ceiling only. Four closed for a moment (the GigE camera
-// reconnecting) lower the floor only. A few such samples early or late in a short
-// lifetime tilted a line through the raw samples: a CI soak failed on it, with 26
-// descriptors first and last, "rise" 3.5 and RSS flat.
+// for a moment lifts the ceiling only. Four closed for a moment (a dip a soak showed once
+// with no fault injected; 4 is the GigE camera's count) lower the floor only. A few such samples
+// early or late in a short lifetime tilted a line through the raw samples: a CI soak failed on it,
+// with 26 descriptors first and last, "rise" 3.5 and RSS flat.
 
 #include <cstddef>
 #include <optional>
