@@ -25,12 +25,13 @@ class IngestWorkersE2E : public ::testing::Test {
         broker_.start();
         tower_.connect(broker_.uri());
     }
-    IngestUnderTest worker(const std::string& name) {
+    // fetch_after_s: how long a file may wait for its chunks before a worker fetches it.
+    IngestUnderTest worker(const std::string& name, int fetch_after_s = 1) {
         const fs::path ini = dir_.path() / (name + ".ini");
-        write_file(ini,
-                   "[ingest]\nfetch_after_s = 1\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n"
-                   "[metrics]\ntextfile = " +
-                       metrics(name).string() + "\ninterval_s = 0.2\n");
+        write_file(ini, "[ingest]\nfetch_after_s = " + std::to_string(fetch_after_s) +
+                            "\nclaim_timeout_s = 1\nscan_interval_s = 0.2\n"
+                            "[metrics]\ntextfile = " +
+                            metrics(name).string() + "\ninterval_s = 0.2\n");
         return IngestUnderTest({"-b", broker_.uri(), "--archive", archive().string(), "--group",
                                 "station", "-c", ini.string(), "--client-id", name},
                                dir_.path() / (name + ".log"));
@@ -82,8 +83,12 @@ class IngestWorkersE2E : public ::testing::Test {
 };
 
 TEST_F(IngestWorkersE2E, TwoWorkersShareTheLoadAndEveryFileArrivesExactlyOnce) {
-    auto a = worker("w1");
-    auto b = worker("w2");
+    // No fetch within the test: a slow run (TSan) must not have the tower send chunks
+    // again, which would count as duplicates. A duplicate here is then a message that
+    // the broker handed to both workers.
+    constexpr int kNoFetchWithinTheTest = 120;
+    auto a = worker("w1", kNoFetchWithinTheTest);
+    auto b = worker("w2", kNoFetchWithinTheTest);
     a.start();
     b.start();
     const auto ids = add_files(40, 1765572100000);
@@ -102,7 +107,9 @@ TEST_F(IngestWorkersE2E, TwoWorkersShareTheLoadAndEveryFileArrivesExactlyOnce) {
     EXPECT_EQ(metric("w1", "chunks_received_total") + metric("w2", "chunks_received_total"),
               chunks);
     EXPECT_EQ(metric("w1", "images_archived_total") + metric("w2", "images_archived_total"), 40.0);
-    EXPECT_EQ(metric("w1", "duplicates_total") + metric("w2", "duplicates_total"), 0.0);
+    EXPECT_EQ(metric("w1", "duplicates_total") + metric("w2", "duplicates_total"), 0.0)
+        << a.log() << b.log();
+    EXPECT_TRUE(tower_.fetches().empty()) << tower_.fetches().front();
 }
 
 TEST_F(IngestWorkersE2E, AWorkerKilledMidRunLosesNothingTheOtherAndItsRestartFinish) {
