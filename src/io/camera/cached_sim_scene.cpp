@@ -22,16 +22,24 @@ CachedSimScene::Stats CachedSimScene::stats() const {
 }
 
 bool CachedSimScene::copy_cached(const Key& key, std::vector<std::uint8_t>& pixels) const {
+    const auto view = find(key);
+    if (!view) return false;
+    // Outside the lock: the four cameras of a cycle copy their views at once, on both
+    // cores, instead of queueing behind the RGB camera's 15 MB.
+    pixels = *view;
+    return true;
+}
+
+std::shared_ptr<const std::vector<std::uint8_t>> CachedSimScene::find(const Key& key) const {
     std::lock_guard lock(mu_);
     const auto it = index_.find(key);
     if (it == index_.end()) {
         ++stats_.misses;
-        return false;
+        return nullptr;
     }
     views_.splice(views_.begin(), views_, it->second);  // now the most recently used
-    pixels = it->second->pixels;
     ++stats_.hits;
-    return true;
+    return it->second->pixels;
 }
 
 void CachedSimScene::keep(const Key& key, const std::vector<std::uint8_t>& pixels) const {
@@ -46,11 +54,11 @@ void CachedSimScene::keep(const Key& key, const std::vector<std::uint8_t>& pixel
     }
     missed_.erase(seen);
     while (!views_.empty() && stats_.bytes + pixels.size() > max_bytes_) {
-        stats_.bytes -= views_.back().pixels.size();
+        stats_.bytes -= views_.back().pixels->size();
         index_.erase(views_.back().key);
         views_.pop_back();
     }
-    views_.push_front(View{key, pixels});
+    views_.push_front(View{key, std::make_shared<const std::vector<std::uint8_t>>(pixels)});
     index_[key] = views_.begin();
     stats_.bytes += pixels.size();
     stats_.views = views_.size();

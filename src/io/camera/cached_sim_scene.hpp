@@ -13,7 +13,9 @@
 // unique views of a settling gimbal cannot push out the views of its stops.
 //
 // Threads: render() runs on every sim camera's thread at once; one mutex guards the
-// cache, and a miss renders outside it.
+// cache, and a miss renders outside it. A hit copies outside it too: a view is shared
+// (immutable) between the cache and the copies in progress, so evicting it while a
+// camera still copies it is safe.
 
 #include <cstdint>
 #include <list>
@@ -48,10 +50,12 @@ class CachedSimScene final : public SimScene {
     using Key = std::tuple<double, PixelFormat, std::uint32_t, std::uint32_t>;
     struct View {
         Key key;
-        std::vector<std::uint8_t> pixels;
+        std::shared_ptr<const std::vector<std::uint8_t>> pixels;
     };
 
     bool copy_cached(const Key& key, std::vector<std::uint8_t>& pixels) const;
+    /// The cached view, now the most recently used; null on a miss (counted).
+    std::shared_ptr<const std::vector<std::uint8_t>> find(const Key& key) const;
     void keep(const Key& key, const std::vector<std::uint8_t>& pixels) const;
 
     static constexpr std::size_t kRememberedMisses = 256;
