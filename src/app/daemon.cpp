@@ -9,6 +9,7 @@
 #include "core/control_message.hpp"
 #include "core/sweep_plan_config.hpp"
 #include "fg/version.hpp"
+#include "io/thread_priority.hpp"
 
 namespace fg {
 
@@ -22,10 +23,25 @@ int Daemon::run() {
         spdlog::info("signal {}: finishing the frames being written, then exiting", sig);
         shutdown();
     });
+    make_control_thread_realtime();
     start();
     io_.run();
     spdlog::info("stopped");
     return 0;
+}
+
+// Before start(): the threads it starts (Paho's) begin at normal priority (reset on fork).
+void Daemon::make_control_thread_realtime() {
+    const int priority = opt_.config.capture.realtime_priority;
+    if (priority == 0) return;
+    if (auto refused = make_this_thread_capture(priority)) {
+        spdlog::info(
+            "capture threads: real-time priority refused ({}); they run at normal priority "
+            "([capture] realtime_priority; the service unit grants it: docs/operations.md)",
+            *refused);
+        return;
+    }
+    spdlog::info("capture threads: control loop and cameras at SCHED_FIFO priority {}", priority);
 }
 
 void Daemon::start() {
@@ -61,6 +77,10 @@ void Daemon::start() {
             [this, name](const TriggerTag& tag, const std::string&) {
                 // A kept frame given up after its retries: the cycle stops waiting for it.
                 boost::asio::post(io_, [=, this] { capture_->on_kept_answered(tag.cycle, name); });
+            },
+            // The control thread logged whether the kernel allows it.
+            [priority = opt_.config.capture.realtime_priority] {
+                (void)make_this_thread_capture(priority);
             }});
     }
     arm_status_timer();

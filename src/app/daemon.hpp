@@ -97,6 +97,7 @@ class Daemon {
     void build_cameras();
     void build_console();
     void build_service();
+    void make_control_thread_realtime();
     void start();
     void begin_capture();
     void on_line(std::string_view line);

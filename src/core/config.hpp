@@ -124,6 +124,7 @@ struct Config {
         int settle_frames = 3;         ///< [capture] settle_frames: [0, 100], 3
         int trigger_spacing_ms = 400;  ///< [capture] trigger_spacing_ms: [0, 60000], 400
         double backlog_wait_s = 10.0;  ///< [capture] backlog_wait_s: [0, 3600], 10; 0 = never
+        int realtime_priority = 1;     ///< [capture] realtime_priority: [0, 99], 1; 0 = off
         int control_code = 0;          ///< [capture] control_code: start mode, 0 sweep | 1 point
         std::optional<double> target_heading;  ///< [capture] target_heading: [0, 360), unset
     } capture;

@@ -143,6 +143,10 @@ std::vector<GlobalKey> capture_storage_jxl_keys() {
         num_key<Config>({"capture", "backlog_wait_s", "s",
                          "a due cycle waits at most this long for the encoder queues; 0 = never"},
                         {0, 3600}, FG_CFG(capture.backlog_wait_s)),
+        int_key<Config>({"capture", "realtime_priority", "",
+                         "SCHED_FIFO priority of the control loop and the camera threads; 0 = "
+                         "normal priority"},
+                        0, 99, FG_CFG(capture.realtime_priority)),
         int_key<Config>({"capture", "control_code", "",
                          "start-up mode: 0 automatic sweep, 1 directed (point at target_heading)"},
                         0, 1, FG_CFG(capture.control_code)),

@@ -47,6 +47,8 @@ std::vector<Row> tower_serial_motion_capture_rows() {
         FG_ROW(capture, settle_frames, capture.settle_frames, Live),
         FG_ROW(capture, trigger_spacing_ms, capture.trigger_spacing_ms, Live),
         FG_ROW(capture, backlog_wait_s, capture.backlog_wait_s, Live),
+        // Set on each thread as it starts.
+        FG_ROW(capture, realtime_priority, capture.realtime_priority, Restart),
         // The start-up mode: at run time the operator's ControlCode / point decide.
         FG_ROW(capture, control_code, capture.control_code, Restart),
         FG_ROW(capture, target_heading, capture.target_heading, Restart),

@@ -24,4 +24,15 @@ std::optional<std::string> make_this_thread_bulk() {
     return std::nullopt;
 }
 
+std::optional<std::string> make_this_thread_capture(int priority) {
+    if (priority == 0) return std::nullopt;
+    sched_param param{};
+    param.sched_priority = priority;
+    // Linux: pid 0 is the calling thread, and this call (unlike pthread_setschedparam)
+    // takes the reset-on-fork flag.
+    if (::sched_setscheduler(0, SCHED_FIFO | SCHED_RESET_ON_FORK, &param) != 0)
+        return "SCHED_FIFO " + std::to_string(priority) + ": " + std::strerror(errno);
+    return std::nullopt;
+}
+
 }  // namespace fg

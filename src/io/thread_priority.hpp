@@ -22,4 +22,13 @@ inline constexpr int kBulkNice = 5;
 /// Makes the calling thread a bulk thread; the error (errno text) when the kernel refused.
 std::optional<std::string> make_this_thread_bulk();
 
+/// Makes the calling thread a capture thread: SCHED_FIFO at `priority` (1 to 99; 0 leaves
+/// the thread as it is). The capture path (the control loop, each camera's thread) is a
+/// few milliseconds of work per cycle that must not wait for a time slice behind the
+/// encoders (docs/architecture.md "Threads"). With SCHED_RESET_ON_FORK: a thread it
+/// starts (Paho's, Aravis's, a camera's) begins at normal priority, so only the threads
+/// that ask are real-time. Best effort: the kernel's refusal (no CAP_SYS_NICE and a lower
+/// RLIMIT_RTPRIO, or systemd's RestrictRealtime=) is returned and changes nothing.
+std::optional<std::string> make_this_thread_capture(int priority);
+
 }  // namespace fg

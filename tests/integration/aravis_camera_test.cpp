@@ -52,7 +52,8 @@ class Recorder {
                     std::lock_guard l(m_);
                     failures_.emplace_back(t, problem);
                     cv_.notify_all();
-                }};
+                },
+                {}};
     }
     /// Waits for a kept frame the camera gave up on: its tag and the problem.
     std::optional<std::pair<TriggerTag, std::string>> next_failure(

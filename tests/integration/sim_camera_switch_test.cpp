@@ -35,6 +35,7 @@ class Watch {
                     states_.push_back({online, reason});
                     cv_.notify_all();
                 },
+                {},
                 {}};
     }
     bool wait_states(std::size_t n) {

@@ -46,6 +46,7 @@ class Recorder {
                     states_.push_back({online, reason, std::this_thread::get_id()});
                     cv_.notify_all();
                 },
+                {},
                 {}};
     }
     bool wait_frames(std::size_t n) {

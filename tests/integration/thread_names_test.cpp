@@ -13,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -116,16 +117,73 @@ TEST(ThreadNames, ASimulatedCamerasThreadIsNamedAfterItsCamera) {
     std::condition_variable cv;
     std::string seen;
     // Threads: the camera's own, which reports it is online as soon as it runs.
+    std::string first;
     camera.start({{},
                   [&](bool, const std::string&) {
                       const std::lock_guard lock(m);
                       seen = own_name();
                       cv.notify_all();
                   },
-                  {}});
+                  {},
+                  [&] {
+                      const std::lock_guard lock(m);
+                      if (seen.empty()) first = own_name();
+                  }});
     std::unique_lock lock(m);
     ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return !seen.empty(); }));
     EXPECT_EQ(seen, "fg-cam-SWIR");
+    // The thread-start handler ran on the camera's thread, before anything was reported.
+    EXPECT_EQ(first, "fg-cam-SWIR");
+}
+
+// Real-time scheduling needs CAP_SYS_NICE or an RLIMIT_RTPRIO: CI runs as root.
+bool may_be_realtime() {
+    rlimit rt{};
+    return ::geteuid() == 0 || (::getrlimit(RLIMIT_RTPRIO, &rt) == 0 && rt.rlim_cur >= 1);
+}
+
+TEST(ThreadPriority, ACaptureThreadIsFifoAndTheThreadsItStartsBeginAtNormalPriority) {
+    if (!may_be_realtime()) GTEST_SKIP() << "not root and RLIMIT_RTPRIO 0: the kernel refuses";
+    std::optional<std::string> refused{"not run"};
+    int policy = -1;
+    int priority = -1;
+    int child_policy = -1;
+    std::thread([&] {
+        refused = make_this_thread_capture(3);
+        sched_param p{};
+        ::pthread_getschedparam(::pthread_self(), &policy, &p);
+        priority = p.sched_priority;
+        std::thread([&] { child_policy = ::sched_getscheduler(0); }).join();
+    }).join();
+    ASSERT_FALSE(refused) << *refused;
+    EXPECT_EQ(policy, SCHED_FIFO | SCHED_RESET_ON_FORK);
+    EXPECT_EQ(priority, 3);
+    EXPECT_EQ(child_policy, SCHED_OTHER) << "a thread it starts must not inherit SCHED_FIFO";
+    EXPECT_EQ(::sched_getscheduler(0), SCHED_OTHER) << "only the calling thread changes";
+}
+
+TEST(ThreadPriority, PriorityZeroLeavesTheThreadAsItIs) {
+    int policy = -1;
+    std::optional<std::string> refused{"not run"};
+    std::thread([&] {
+        refused = make_this_thread_capture(0);
+        policy = ::sched_getscheduler(0);
+    }).join();
+    EXPECT_FALSE(refused);
+    EXPECT_EQ(policy, SCHED_OTHER);
+}
+
+TEST(ThreadPriority, ARefusalIsReturnedWithTheReasonAndChangesNothing) {
+    // Priority 100 is outside SCHED_FIFO's 1 to 99: the kernel refuses it whoever asks.
+    int policy = -1;
+    std::optional<std::string> refused;
+    std::thread([&] {
+        refused = make_this_thread_capture(100);
+        policy = ::sched_getscheduler(0);
+    }).join();
+    ASSERT_TRUE(refused);
+    EXPECT_NE(refused->find("SCHED_FIFO 100"), std::string::npos) << *refused;
+    EXPECT_EQ(policy, SCHED_OTHER);
 }
 
 TEST(ThreadNames, ANameLongerThanTheKernelKeepsIsCutAt15Bytes) {

@@ -109,6 +109,7 @@ bool AravisCamera::wait_backoff(std::stop_token& stop, milliseconds delay) {
 // it: any exception marks the camera offline and is retried like a failed open.
 void AravisCamera::run(std::stop_token stop) {
     name_this_thread("fg-cam-" + config_.name);
+    if (handlers_.on_thread_start) handlers_.on_thread_start();
     milliseconds backoff = kFirstBackoff;
     const milliseconds cap = ms_from_seconds(config_.reopen_max_s);
     bool was_open = false;

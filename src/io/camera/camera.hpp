@@ -23,6 +23,9 @@ class Camera {
         /// The capture cycle waits for this or the frame before the gimbal moves on.
         /// May be empty.
         std::function<void(const TriggerTag& tag, const std::string& problem)> on_frame_failed;
+        /// Called first on the camera's own thread (its scheduling: io/thread_priority).
+        /// May be empty.
+        std::function<void()> on_thread_start;
     };
 
     virtual ~Camera() = default;

@@ -77,6 +77,7 @@ SimCamera::Stats SimCamera::stats() const {
 // Camera thread.
 void SimCamera::run(std::stop_token stop) {
     name_this_thread("fg-cam-" + settings_.name);
+    if (handlers_.on_thread_start) handlers_.on_thread_start();
     if (handlers_.on_state) handlers_.on_state(true, "");
     bool powered = true;
     const auto power_now = [&] { return !settings_.power || settings_.power->on(settings_.name); };
