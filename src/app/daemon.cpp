@@ -23,14 +23,13 @@ int Daemon::run() {
         spdlog::info("signal {}: finishing the frames being written, then exiting", sig);
         shutdown();
     });
-    make_control_thread_realtime();
     start();
     io_.run();
     spdlog::info("stopped");
     return 0;
 }
 
-// Before start(): the threads it starts (Paho's) begin at normal priority (reset on fork).
+// Before any thread is started from here: they (Paho's) begin at normal priority.
 void Daemon::make_control_thread_realtime() {
     const int priority = opt_.config.capture.realtime_priority;
     if (priority == 0) return;
@@ -47,6 +46,7 @@ void Daemon::make_control_thread_realtime() {
 void Daemon::start() {
     spdlog::info("firegimbal {} starting: tower {}, {} camera(s), storage {}", kVersion,
                  opt_.config.tower.name, cameras_.size(), opt_.config.storage.root);
+    make_control_thread_realtime();
     serial_->start();
     check_serial_claimed();  // a second daemon on this port exits 75 before it does anything
     // A start on a full disk: the journal could not be compacted (io/outbox_store.hpp).

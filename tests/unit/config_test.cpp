@@ -176,6 +176,7 @@ const std::vector<BadValue> kBadValues = {
     {"health", "temp_max_c", "151"},
     {"health", "humid_max_pct", "101"},
     {"health", "fan_max_pwm", "-1"},
+    {"capture", "realtime_priority", "100"},
     {"storage", "max_total_mb", "-1"},
     {"storage", "min_free_mb", "100000001"},
     {"storage", "max_age_days", "36501"},
