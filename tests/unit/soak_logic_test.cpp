@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "tools/soak/descriptor_census.hpp"
 #include "tools/soak/fault_schedule.hpp"
@@ -213,6 +214,19 @@ TEST(FlatFit, ALeakRaisesBothEnvelopesAndIsRising) {
     const auto v = judge_flat(s, on_envelopes);
     EXPECT_TRUE(v.judged);
     EXPECT_FALSE(v.flat) << "rise " << v.rise << " allowed " << v.allowed;
+}
+
+TEST(FlatFit, TheRulesTextNamesEachRulesOwnNumbers) {
+    const auto t = flat_rule_texts(FlatRule{20.0, 12, 6.0, 2.5}, FlatRule{20.0, 12, 5.0, 4.0, 7.0});
+    EXPECT_NE(t.rss.find("after its first 20 s (at least 12 samples)"), std::string::npos) << t.rss;
+    EXPECT_NE(t.rss.find("max(6 MiB, 2.5 x"), std::string::npos) << t.rss;
+    EXPECT_NE(t.fd.find("count of the 7 s up to it"), std::string::npos) << t.fd;
+    EXPECT_NE(t.fd.find("max(5, 4 x"), std::string::npos) << t.fd;
+}
+
+TEST(FlatFit, RulesTheTextCannotStateOnceAreRefused) {
+    EXPECT_THROW(flat_rule_texts(FlatRule{20.0, 12}, FlatRule{15.0, 12}), std::invalid_argument);
+    EXPECT_THROW(flat_rule_texts(FlatRule{20.0, 12}, FlatRule{20.0, 15}), std::invalid_argument);
 }
 
 TEST(DescriptorCensus, ALinkTargetIsItsKindWithoutTheInode) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <sstream>
+#include <stdexcept>
 
 namespace fg::soak {
 
@@ -83,6 +85,37 @@ FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule
         judge_series(envelope(lifetime, rule.envelope_s, Envelope::Ceiling), rule);
     return floor_v.rise - floor_v.allowed <= ceiling_v.rise - ceiling_v.allowed ? floor_v
                                                                                 : ceiling_v;
+}
+
+namespace {
+
+std::string number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+}  // namespace
+
+FlatRuleTexts flat_rule_texts(const FlatRule& rss, const FlatRule& fd) {
+    if (rss.warmup_s != fd.warmup_s || rss.min_samples != fd.min_samples)
+        throw std::invalid_argument("the RSS and descriptor rules differ in warm-up or samples");
+    FlatRuleTexts t;
+    t.rss =
+        "RSS and open descriptors: a least-squares line through each daemon lifetime's "
+        "once-a-second samples after its first " +
+        number(rss.warmup_s) + " s (at least " + std::to_string(rss.min_samples) +
+        " samples); its rise over that window must not exceed max(" + number(rss.floor) + " MiB, " +
+        number(rss.noise_factor) + " x the residuals' standard deviation)";
+    t.fd =
+        "for RSS; for descriptors one line goes through each sample's floor and one through "
+        "its ceiling (the smallest and largest count of the " +
+        number(fd.envelope_s) +
+        " s up to it: descriptors open or closed for a moment are not a leak), and the count "
+        "rises only when both lines rise more than max(" +
+        number(fd.floor) + ", " + number(fd.noise_factor) +
+        " x their residuals' standard deviation).";
+    return t;
 }
 
 }  // namespace fg::soak

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace fg::soak {
@@ -60,5 +61,14 @@ enum class Envelope { Floor, Ceiling };
 std::vector<Sample> envelope(const std::vector<Sample>& samples, double window_s, Envelope kind);
 
 FlatVerdict judge_flat(const std::vector<Sample>& lifetime, const FlatRule& rule);
+
+/// The report's words for the RSS rule (MiB) and the descriptor rule (on envelopes), built
+/// from the rules themselves so the text cannot drift from what is judged. The text names
+/// the warm-up and the minimum of samples once: std::invalid_argument when they differ.
+struct FlatRuleTexts {
+    std::string rss;
+    std::string fd;  ///< continues the sentence of `rss`
+};
+FlatRuleTexts flat_rule_texts(const FlatRule& rss, const FlatRule& fd);
 
 }  // namespace fg::soak

@@ -197,15 +197,9 @@ SoakReport SoakRun::report() {
         "triggered after the clear and the first Status with the serial port open, every "
         "camera online, no motor fault and capture not held; none within " +
         std::to_string(opt_.recovery_timeout.count()) + " s fails the soak.";
-    r.rss_rule =
-        "RSS and open descriptors: a least-squares line through each daemon lifetime's "
-        "once-a-second samples after its first 15 s (at least 15 samples); its rise over "
-        "that window must not exceed max(4 MiB, 3 x the residuals' standard deviation)";
-    r.fd_rule =
-        "for RSS; for descriptors one line goes through each sample's floor and one through "
-        "its ceiling (the smallest and largest count of the 5 s up to it: descriptors open or "
-        "closed for a moment are not a leak), and the count rises only when both lines rise "
-        "more than max(3, 3 x their residuals' standard deviation).";
+    const FlatRuleTexts rules = flat_rule_texts(kRssRule, kFdRule);
+    r.rss_rule = rules.rss;
+    r.fd_rule = rules.fd;
     r.faults = faults_;
     for (const auto kind : opt_.schedule.kinds)
         if (std::none_of(faults_.begin(), faults_.end(),

@@ -20,7 +20,8 @@
 namespace fg::soak {
 
 /// The rules a lifetime is judged by (docs/reliability.md, "Soak"): RSS in MiB on its
-/// samples, descriptors on their 5-s floor (flat_fit.hpp).
+/// samples, descriptors on their 5-s floor and ceiling (flat_fit.hpp). The report words
+/// them with flat_rule_texts().
 inline constexpr FlatRule kRssRule{15.0, 15, 4.0, 3.0};
 inline constexpr FlatRule kFdRule{15.0, 15, 3.0, 3.0, 5.0};
 
