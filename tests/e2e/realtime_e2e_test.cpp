@@ -21,11 +21,13 @@ namespace {
 using namespace std::chrono_literals;
 
 struct Scheduling {
+    pid_t tid = 0;
     int policy = -1;  ///< without SCHED_RESET_ON_FORK
     int priority = -1;
 };
 
-// Every thread of `pid` by name (the main thread is the process's name), with its policy.
+// Every thread of `pid` by name, with its policy. Unnamed threads carry the process's
+// name, like the main thread (the control loop): TSan's own thread, for one.
 std::multimap<std::string, Scheduling> threads_of(pid_t pid) {
     std::multimap<std::string, Scheduling> out;
     std::error_code ec;
@@ -35,6 +37,7 @@ std::multimap<std::string, Scheduling> threads_of(pid_t pid) {
         std::string name;
         std::getline(std::ifstream(task.path() / "comm"), name);
         Scheduling s;
+        s.tid = tid;
         s.policy = ::sched_getscheduler(tid) & ~SCHED_RESET_ON_FORK;
         sched_param p{};
         if (::sched_getparam(tid, &p) == 0) s.priority = p.sched_priority;
@@ -54,6 +57,7 @@ class RealtimeE2E : public TowerTest {
         TowerTest::SetUp();
         tower_.config().cameras({"RGB", "NIR"}, 64, 48);
     }
+    pid_t pid() { return tower_.process().pid(); }
     // Starts the tower and waits for a CamEvent of each camera: every thread has started.
     std::multimap<std::string, Scheduling> started_threads() {
         tower_.start();
@@ -64,7 +68,7 @@ class RealtimeE2E : public TowerTest {
             nir = nir || e.at("camera") == "NIR";
             return rgb && nir;
         })) << tower_.log();
-        return threads_of(tower_.process().pid());
+        return threads_of(pid());
     }
 };
 
@@ -77,7 +81,7 @@ TEST_F(RealtimeE2E, TheControlLoopAndTheCamerasAreFifoAndNoOtherThreadIs) {
     std::size_t fifo = 0;
     std::size_t encoders = 0;
     for (const auto& [name, s] : threads) {
-        const bool capture = name == "firegimbal" || name.starts_with("fg-cam-");
+        const bool capture = s.tid == pid() || name.starts_with("fg-cam-");
         if (capture) {
             EXPECT_EQ(s.policy, SCHED_FIFO) << name;
             EXPECT_EQ(s.priority, 7) << name;
