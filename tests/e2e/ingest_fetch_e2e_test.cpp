@@ -97,7 +97,10 @@ TEST_F(IngestFetchE2E, AnUnansweredFileIsGivenUpAfterItsAttemptsAndMovedToFailed
     EXPECT_EQ(tower_.fetches().size(), 2u);
     EXPECT_TRUE(fs::exists(failed / ingest::chunk_file_name(1, kChunk)));
     EXPECT_FALSE(fs::exists(archive() / ingest::staging_path(id)));
-    EXPECT_NE(run.log().find(id.text() + ": given up"), std::string::npos) << run.log();
+    // The file is moved first, then the line is logged: wait for it.
+    EXPECT_TRUE(wait_until(
+        [&] { return run.log().find(id.text() + ": given up") != std::string::npos; }, 5s))
+        << run.log();
     ASSERT_EQ(run.terminate(), 0);
     EXPECT_EQ(metric("files_given_up_total"), 1.0);
     EXPECT_EQ(metric("fetches_sent_total"), 2.0);
@@ -112,7 +115,12 @@ TEST_F(IngestFetchE2E, AFetchTheTowerRefusesGivesTheFileUpAtOnce) {
     ASSERT_TRUE(wait_until([&] { return fs::exists(archive() / ingest::failed_path(id)); }, 10s))
         << run.log();
     EXPECT_EQ(tower_.fetches().size(), 1u);
-    EXPECT_NE(run.log().find("the tower refused the fetch: no such file"), std::string::npos);
+    EXPECT_TRUE(wait_until(
+        [&] {
+            return run.log().find("the tower refused the fetch: no such file") != std::string::npos;
+        },
+        5s))
+        << run.log();
     EXPECT_EQ(run.terminate(), 0);
 }
 
