@@ -13,6 +13,7 @@
 #include <map>
 #include <string>
 
+#include "tests/support/realtime.hpp"
 #include "tests/support/tower_under_test.hpp"
 
 namespace fg::test {
@@ -44,11 +45,6 @@ std::multimap<std::string, Scheduling> threads_of(pid_t pid) {
         out.emplace(name, s);
     }
     return out;
-}
-
-bool may_be_realtime() {
-    rlimit rt{};
-    return ::geteuid() == 0 || (::getrlimit(RLIMIT_RTPRIO, &rt) == 0 && rt.rlim_cur >= 1);
 }
 
 class RealtimeE2E : public TowerTest {

@@ -26,6 +26,7 @@
 #include "io/thread_name.hpp"
 #include "io/thread_priority.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/realtime.hpp"
 
 namespace fg {
 namespace {
@@ -136,14 +137,9 @@ TEST(ThreadNames, ASimulatedCamerasThreadIsNamedAfterItsCamera) {
     EXPECT_EQ(first, "fg-cam-SWIR");
 }
 
-// Real-time scheduling needs CAP_SYS_NICE or an RLIMIT_RTPRIO: CI runs as root.
-bool may_be_realtime() {
-    rlimit rt{};
-    return ::geteuid() == 0 || (::getrlimit(RLIMIT_RTPRIO, &rt) == 0 && rt.rlim_cur >= 1);
-}
-
 TEST(ThreadPriority, ACaptureThreadIsFifoAndTheThreadsItStartsBeginAtNormalPriority) {
-    if (!may_be_realtime()) GTEST_SKIP() << "not root and RLIMIT_RTPRIO 0: the kernel refuses";
+    if (!test::may_be_realtime())
+        GTEST_SKIP() << "not root and RLIMIT_RTPRIO 0: the kernel refuses";
     std::optional<std::string> refused{"not run"};
     int policy = -1;
     int priority = -1;
